@@ -1,0 +1,69 @@
+//! Command-line parsing and dispatch; the only code that touches files.
+//!
+//! Exit codes: 0 success, 1 a command failed, 2 bad input (a malformed world or config, an
+//! impossible parameter). Errors print as one line on stderr.
+
+mod io;
+mod world_cmd;
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+
+pub use io::BadInput;
+
+/// pullsense: the Kaneko–Tsuji pulling-motion tactile-sensing planner under rapier2d physics.
+#[derive(Debug, Parser)]
+#[command(name = "pullsense", version, about, long_about = None)]
+pub struct Cli {
+    /// Configuration file (TOML); any field left out keeps its embedded default.
+    #[arg(long, global = true, value_name = "FILE")]
+    config: Option<PathBuf>,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Check, generate, inspect and draw worlds.
+    #[command(subcommand)]
+    World(world_cmd::WorldCommand),
+    /// Print the embedded default configuration.
+    Config,
+}
+
+/// Run the command line; returns the process exit code.
+pub fn main() -> i32 {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(code) => code,
+        Err(e) => {
+            let code = if e.downcast_ref::<BadInput>().is_some() {
+                2
+            } else {
+                1
+            };
+            eprintln!("error: {}", one_line(&e));
+            code
+        }
+    }
+}
+
+fn one_line(e: &anyhow::Error) -> String {
+    let chain: Vec<String> = e.chain().map(|c| c.to_string()).collect();
+    chain
+        .join(": ")
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+fn run(cli: Cli) -> anyhow::Result<i32> {
+    let config = io::load_config(cli.config.as_deref())?;
+    match cli.command {
+        Command::World(cmd) => world_cmd::run(cmd, &config),
+        Command::Config => {
+            print!("{}", pullsense::config::DEFAULT_CONFIG_TOML);
+            Ok(0)
+        }
+    }
+}

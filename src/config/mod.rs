@@ -1,0 +1,103 @@
+//! Typed configuration with documented units, an embedded default, and validation.
+//!
+//! Every command runs on [`Config::default`] (identical to the embedded `default.toml`, shown by
+//! `pullsense config`); `--config FILE` replaces any subset of it.
+
+mod probe;
+
+pub use probe::ProbeConfig;
+
+use crate::oracle::OracleConfig;
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+/// The embedded default configuration, as TOML.
+pub const DEFAULT_CONFIG_TOML: &str = include_str!("default.toml");
+
+/// The whole configuration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct Config {
+    /// The probe's shape.
+    pub probe: ProbeConfig,
+    /// The touchability oracle's resolution.
+    pub oracle: OracleConfig,
+}
+
+/// A configuration that failed to load: the file, the field and the rule.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[error("{file}: {message}")]
+pub struct ConfigError {
+    /// Where the configuration came from.
+    pub file: String,
+    /// What was wrong, naming the field and the rule.
+    pub message: String,
+}
+
+impl Config {
+    /// Parse and validate a configuration; absent fields keep their defaults.
+    pub fn from_toml_str(text: &str, origin: &str) -> Result<Config, ConfigError> {
+        let err = |message: String| ConfigError {
+            file: origin.to_string(),
+            message,
+        };
+        let cfg: Config = toml::from_str(text).map_err(|e| {
+            let line = e
+                .span()
+                .map(|s| text[..s.start.min(text.len())].lines().count().max(1))
+                .unwrap_or(1);
+            err(format!(
+                "line {line}: {}",
+                e.message().split_whitespace().collect::<Vec<_>>().join(" ")
+            ))
+        })?;
+        cfg.validate().map_err(err)?;
+        Ok(cfg)
+    }
+
+    /// Check every field against its rule; the message names the field.
+    pub fn validate(&self) -> Result<(), String> {
+        self.probe.validate()?;
+        let o = &self.oracle;
+        if !(o.spacing_m > 0.0 && o.spacing_m <= 0.01) {
+            return Err(format!(
+                "field `oracle.spacing_m`: {} is outside 0 < spacing_m <= 0.01 m",
+                o.spacing_m
+            ));
+        }
+        if !(o.bisect_tol_m > 0.0 && o.bisect_tol_m <= o.spacing_m) {
+            return Err(format!(
+                "field `oracle.bisect_tol_m`: {} is outside 0 < bisect_tol_m <= spacing_m",
+                o.bisect_tol_m
+            ));
+        }
+        if !(2..=1000).contains(&o.vertex_normals) {
+            return Err(format!(
+                "field `oracle.vertex_normals`: {} is outside 2..=1000",
+                o.vertex_normals
+            ));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn embedded_default_is_the_default() {
+        assert_eq!(
+            Config::from_toml_str(DEFAULT_CONFIG_TOML, "default.toml").unwrap(),
+            Config::default()
+        );
+    }
+
+    #[test]
+    fn bad_fields_are_named() {
+        let e = Config::from_toml_str("[probe]\nradius_m = -1.0\n", "c.toml").unwrap_err();
+        assert!(e.to_string().contains("probe.radius_m"), "{e}");
+        let e = Config::from_toml_str("[probe]\nradus_m = 1.0\n", "c.toml").unwrap_err();
+        assert!(e.to_string().contains("radus_m"), "{e}");
+    }
+}

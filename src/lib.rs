@@ -1,0 +1,13 @@
+//! pullsense: the pulling-motion tactile-sensing planner of Kaneko & Tsuji (WAFR 2000), tested
+//! under rapier2d physics on hand-made and random concave worlds.
+//!
+//! Layers, each depending only on those before it: [`geometry`] → [`world`] → [`oracle`] →
+//! [`render`] and [`config`]; the binary's CLI sits on top and is the only code that touches files.
+#![warn(missing_docs)]
+
+pub mod config;
+pub mod geometry;
+pub mod oracle;
+pub mod render;
+pub mod survey;
+pub mod world;

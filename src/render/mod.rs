@@ -1,0 +1,9 @@
+//! Pictures: a small SVG canvas in world coordinates and the world view drawn on it.
+//!
+//! Rendering returns SVG text; the CLI writes it to a file.
+
+mod svg;
+mod world_view;
+
+pub use svg::{Style, SvgCanvas};
+pub use world_view::{WorldPalette, draw_world, legend, render_world};
