@@ -70,10 +70,10 @@ pub enum WorldCommand {
 #[derive(Debug, Args)]
 pub struct ProbeArgs {
     /// Probe length, metres (default: the config's, sized per world when absent).
-    #[arg(long, value_name = "L")]
+    #[arg(long, value_name = "L", allow_negative_numbers = true)]
     probe_length: Option<f64>,
     /// Probe radius, metres (default: the config's, 0.001).
-    #[arg(long, value_name = "R")]
+    #[arg(long, value_name = "R", allow_negative_numbers = true)]
     probe_radius: Option<f64>,
 }
 

@@ -1,6 +1,7 @@
 //! The probe's shape and the rule that sizes it for a world.
 
 use crate::geometry::ProbeShape;
+use crate::oracle::{OracleConfig, touchability};
 use crate::world::World;
 use serde::{Deserialize, Serialize};
 
@@ -9,7 +10,7 @@ use serde::{Deserialize, Serialize};
 #[serde(deny_unknown_fields, default)]
 pub struct ProbeConfig {
     /// Probe length (end joint to tip), metres. Absent: sized per world by
-    /// [`ProbeConfig::auto_length`].
+    /// [`ProbeConfig::auto_length`] (the shortest that touches all an unbounded probe can).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub length_m: Option<f64>,
     /// Capsule radius, metres.
@@ -32,20 +33,65 @@ impl Default for ProbeConfig {
 impl ProbeConfig {
     /// Shortest automatic probe, metres.
     pub const MIN_AUTO_LENGTH: f64 = 0.15;
+    /// Clearance added to the searched length, metres, so the joint clears the hull.
+    pub const AUTO_MARGIN: f64 = 0.02;
 
-    /// The automatic probe length for `world`: `1.3 × D + 0.03 m`, rounded up to the centimetre
-    /// and at least 0.15 m, where `D` is the largest distance from an unknown-contour vertex to its
-    /// lid chord. The margin lets the tip reach the deepest point with the end joint still in `F`
-    /// when the probe leans up to ~40° from the chord's normal.
-    pub fn auto_length(world: &World) -> f64 {
-        let l = 1.3 * world.max_lid_depth() + 0.03;
-        ((l * 100.0).ceil() / 100.0).max(Self::MIN_AUTO_LENGTH)
+    /// The automatic probe length for `world`: the shortest whole-centimetre length (at least
+    /// 0.15 m) whose touchable contour is within 1% of what an unbounded probe can touch, plus a
+    /// 2 cm clearance. The unbounded reference is `U = max over unknown-contour vertices p of
+    /// max(|p - A0|, |p - B0|) + r`: a ray from `p` that escapes leaves through the lid, whose
+    /// points are never farther from `p` than its farther end, so no longer probe touches more.
+    /// The search bisects on the oracle at 1 mm resolution.
+    pub fn auto_length(&self, world: &World) -> f64 {
+        let r = self.radius_m;
+        let mut upper: f64 = 0.0;
+        for &lid in world.lids() {
+            let (a, b) = world.lid_points(lid);
+            for &p in world.lid_contour(lid).points() {
+                upper = upper.max((p - a).norm()).max((p - b).norm());
+            }
+        }
+        let upper = upper + r + 0.01;
+        let coarse = OracleConfig {
+            spacing_m: 1e-3,
+            bisect_tol_m: 1e-5,
+            vertex_normals: 5,
+        };
+        let touch = |l: f64| {
+            touchability(
+                world,
+                ProbeShape {
+                    length_m: l,
+                    radius_m: r,
+                },
+                &coarse,
+            )
+            .touchable_length_m()
+        };
+        let target = touch(upper) * 0.99;
+        let (mut lo, mut hi) = (
+            (Self::MIN_AUTO_LENGTH * 100.0) as u32,
+            (upper * 100.0).ceil() as u32,
+        );
+        if touch(lo as f64 / 100.0) >= target {
+            hi = lo;
+        }
+        // Invariant: `hi` reaches the target, `lo` (once raised) does not.
+        while hi > lo + 1 {
+            let mid = (lo + hi) / 2;
+            if touch(mid as f64 / 100.0) >= target {
+                hi = mid
+            } else {
+                lo = mid
+            }
+        }
+        hi as f64 / 100.0 + Self::AUTO_MARGIN
     }
 
     /// The probe shape used on `world`.
     pub fn shape_for(&self, world: &World) -> ProbeShape {
         ProbeShape {
-            length_m: self.length_m.unwrap_or_else(|| Self::auto_length(world)),
+            length_m: self.length_m.unwrap_or_else(|| self.auto_length(world)),
             radius_m: self.radius_m,
         }
     }
@@ -58,12 +104,12 @@ impl ProbeConfig {
                 self.radius_m
             ));
         }
-        if let Some(l) = self.length_m {
-            if !(l.is_finite() && l >= 0.02 && l <= 5.0 && l > 2.0 * self.radius_m) {
-                return Err(format!(
-                    "field `probe.length_m`: {l} is outside 0.02 <= length_m <= 5 m (and more than twice radius_m)"
-                ));
-            }
+        if let Some(l) = self.length_m
+            && !((0.02..=5.0).contains(&l) && l > 2.0 * self.radius_m)
+        {
+            return Err(format!(
+                "field `probe.length_m`: {l} is outside 0.02 <= length_m <= 5 m (and more than twice radius_m)"
+            ));
         }
         Ok(())
     }

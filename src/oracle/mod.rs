@@ -14,8 +14,10 @@
 //!   `c + (L - r)·d`.
 //! - Directions whose joint lands outside the hull form a second arc set (the circle of the axis
 //!   length cut by the hull edges). `p` is touchable iff the free and the reach sets overlap.
-//! - The contour is sampled every `spacing_m` inside each edge and every change of status is
-//!   bisected to `bisect_tol_m`, so only features narrower than the spacing can be missed.
+//! - The contour is sampled every `spacing_m` inside each edge and within `bisect_tol_m` of each
+//!   end (where a round probe leaves a gap at every concave vertex), and every change of status is
+//!   bisected to `bisect_tol_m`, so only features narrower than the spacing can be missed away
+//!   from vertices. `tests/oracle_analytic.rs` checks hand-computed shapes to 1e-5 m.
 
 mod touch;
 

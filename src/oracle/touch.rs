@@ -120,9 +120,15 @@ impl<'a> Context<'a> {
         };
         for e in lid.a..lid.b {
             let len = (pts[e + 1] - pts[e]).norm();
-            let m = ((len / self.cfg.spacing_m).ceil() as usize).max(2);
-            // Interior samples only: an edge's end points are measure zero.
-            let tt = |k: usize| (k as f64 + 0.5) / m as f64;
+            let m = ((len / self.cfg.spacing_m).ceil() as usize).max(2) + 2;
+            // Interior samples, plus one within `bisect_tol_m` of each end so that the small
+            // gap a round probe leaves at every concave vertex is always found.
+            let edge_t = (self.cfg.bisect_tol_m / len).min(0.25 / m as f64);
+            let tt = |k: usize| match k {
+                0 => edge_t,
+                _ if k == m - 1 => 1.0 - edge_t,
+                _ => (k as f64 - 0.5) / (m - 2) as f64,
+            };
             let status: Vec<bool> = (0..m).map(|k| self.point(e, tt(k))).collect();
             let mut start = if status[0] { None } else { Some(0.0) };
             for k in 1..m {

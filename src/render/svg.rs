@@ -210,8 +210,7 @@ impl SvgCanvas {
         let len = [1.0, 2.0, 5.0, 10.0]
             .iter()
             .map(|m| m * pow)
-            .filter(|&l| l <= target)
-            .last()
+            .rfind(|&l| l <= target)
             .unwrap_or(pow);
         let x0 = self.margin_px;
         let x1 = x0 + len * self.scale;

@@ -72,7 +72,7 @@ pub enum WorldErrorKind {
         count: usize,
     },
     /// A coordinate that is NaN or infinite.
-    #[error("surface[{index}]: coordinate {value} is not a finite number [rule: finite]")]
+    #[error("surface[{index}]: coordinate {value:?} is not a finite number [rule: finite]")]
     NonFinite {
         /// Point index.
         index: usize,
@@ -80,7 +80,9 @@ pub enum WorldErrorKind {
         value: f64,
     },
     /// A coordinate beyond ±10 m.
-    #[error("surface[{index}]: coordinate {value} is outside |c| <= 10 m [rule: coordinate-range]")]
+    #[error(
+        "surface[{index}]: coordinate {value:?} is outside |c| <= 10 m [rule: coordinate-range]"
+    )]
     OutOfRange {
         /// Point index.
         index: usize,

@@ -85,6 +85,22 @@ impl World {
                 return Err(err(WorldErrorKind::MissingKey { key }));
             }
         }
+        if let Some(toml::Value::Array(points)) = table.get("surface") {
+            // Name the point whose numbers are not numbers.
+            for (i, p) in points.iter().enumerate() {
+                let ok = match p {
+                    toml::Value::Array(cs) => cs.iter().all(|c| c.is_float() || c.is_integer()),
+                    _ => false,
+                };
+                if !ok {
+                    let message = format!("{p} is not an array of numbers [x, y]");
+                    return Err(err(WorldErrorKind::FieldType {
+                        key: format!("surface[{i}]"),
+                        message,
+                    }));
+                }
+            }
+        }
         for (key, value) in &table {
             // Deserialize key by key so a type error names its field.
             let mut one = toml::Table::new();
@@ -398,9 +414,9 @@ fn check_unknown(pts: &[Vec2], pairs: &[Vec<i64>]) -> Result<Vec<Lid>, WorldErro
         }
         let chord = Segment::new(pts[a], pts[b]);
         let d = chord.b - chord.a;
-        for vertex in a + 1..b {
-            let side = cross(d, pts[vertex] - chord.a);
-            if side >= -1e-12 * d.norm() * (pts[vertex] - chord.a).norm() {
+        for (vertex, &p) in pts.iter().enumerate().take(b).skip(a + 1) {
+            let side = cross(d, p - chord.a);
+            if side >= -1e-12 * d.norm() * (p - chord.a).norm() {
                 return Err(K::UnknownNotBelow { pair, a, b, vertex });
             }
         }

@@ -1,0 +1,45 @@
+//! Shared helpers for the integration tests.
+#![allow(dead_code)]
+
+use pullsense::world::World;
+use std::path::{Path, PathBuf};
+
+/// The repository root.
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Every hand-made world file, sorted.
+pub fn world_files() -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(root().join("worlds"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    v.sort();
+    v
+}
+
+/// Load a world file, panicking with its error.
+pub fn load(path: &Path) -> World {
+    let text = std::fs::read_to_string(path).unwrap();
+    World::from_toml_str(&text, &path.display().to_string()).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Load a hand-made world by stem.
+pub fn hand_made(name: &str) -> World {
+    load(&root().join("worlds").join(format!("{name}.toml")))
+}
+
+/// A world from inline points (lids computed).
+pub fn world_of(points: &[[f64; 2]]) -> World {
+    let file = pullsense::world::WorldFile {
+        format: 1,
+        name: "test".into(),
+        description: None,
+        eps: None,
+        surface: points.iter().map(|p| p.to_vec()).collect(),
+        unknown: None,
+    };
+    World::from_file(&file).unwrap_or_else(|e| panic!("{e}"))
+}
