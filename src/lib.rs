@@ -8,6 +8,8 @@
 pub mod config;
 pub mod geometry;
 pub mod oracle;
+pub mod probe;
 pub mod render;
+pub mod sim;
 pub mod survey;
 pub mod world;

@@ -72,7 +72,7 @@ pub fn survey(
             .map(|seed| {
                 let file = generate(seed, cfg.family);
                 let world = World::from_file(&file).expect("generated worlds validate");
-                let probe = config.probe.shape_for(&world);
+                let probe = config.rig.probe.shape_for(&world);
                 let t = touchability(&world, probe, &config.oracle);
                 SurveyRow {
                     seed,

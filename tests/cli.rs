@@ -156,7 +156,7 @@ fn bad_config_is_refused_with_exit_2() {
     let dir = std::env::temp_dir().join(format!("pullsense-cfg-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let cfg = dir.join("c.toml");
-    std::fs::write(&cfg, "[probe]\nradius_m = 0.5\n").unwrap();
+    std::fs::write(&cfg, "[rig.probe]\nradius_m = 0.5\n").unwrap();
     let out = run(&[
         "--config",
         cfg.to_str().unwrap(),
@@ -168,7 +168,7 @@ fn bad_config_is_refused_with_exit_2() {
     assert_eq!(out.status.code(), Some(2));
     let err = text(&out.stderr);
     assert!(
-        err.contains("c.toml") && err.contains("probe.radius_m"),
+        err.contains("c.toml") && err.contains("rig.probe.radius_m"),
         "{err}"
     );
     let _ = std::fs::remove_dir_all(dir);

@@ -81,16 +81,16 @@ impl ProbeArgs {
     fn apply(&self, config: &Config) -> anyhow::Result<Config> {
         let mut c = config.clone();
         if let Some(l) = self.probe_length {
-            c.probe.length_m = Some(l);
+            c.rig.probe.length_m = Some(l);
         }
         if let Some(r) = self.probe_radius {
-            c.probe.radius_m = r;
+            c.rig.probe.radius_m = r;
         }
-        c.probe.validate().map_err(|e| {
+        c.rig.probe.validate().map_err(|e| {
             bad(format!(
                 "command line: {}",
-                e.replace("probe.length_m", "--probe-length")
-                    .replace("probe.radius_m", "--probe-radius")
+                e.replace("rig.probe.length_m", "--probe-length")
+                    .replace("rig.probe.radius_m", "--probe-radius")
             ))
         })?;
         Ok(c)
@@ -135,7 +135,7 @@ pub fn run(cmd: WorldCommand, config: &Config) -> anyhow::Result<i32> {
             let config = probe.apply(config)?;
             let world = load_world(&file)?;
             let t0 = Instant::now();
-            let touch = touchability(&world, config.probe.shape_for(&world), &config.oracle);
+            let touch = touchability(&world, config.rig.probe.shape_for(&world), &config.oracle);
             let elapsed = t0.elapsed().as_secs_f64();
             if json {
                 println!("{}", oracle_json(&world, &touch));
@@ -173,7 +173,7 @@ pub fn run(cmd: WorldCommand, config: &Config) -> anyhow::Result<i32> {
         WorldCommand::Render { file, svg, probe } => {
             let config = probe.apply(config)?;
             let world = load_world(&file)?;
-            let touch = touchability(&world, config.probe.shape_for(&world), &config.oracle);
+            let touch = touchability(&world, config.rig.probe.shape_for(&world), &config.oracle);
             write_text(&svg, &render_world(&world, &touch))?;
             println!("{}: wrote {}", world.name(), svg.display());
             Ok(0)

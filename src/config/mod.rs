@@ -8,6 +8,7 @@ mod probe;
 pub use probe::ProbeConfig;
 
 use crate::oracle::OracleConfig;
+use crate::sim::RigConfig;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -18,8 +19,8 @@ pub const DEFAULT_CONFIG_TOML: &str = include_str!("default.toml");
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields, default)]
 pub struct Config {
-    /// The probe's shape.
-    pub probe: ProbeConfig,
+    /// The physics rig, including the probe's shape.
+    pub rig: RigConfig,
     /// The touchability oracle's resolution.
     pub oracle: OracleConfig,
 }
@@ -57,7 +58,7 @@ impl Config {
 
     /// Check every field against its rule; the message names the field.
     pub fn validate(&self) -> Result<(), String> {
-        self.probe.validate()?;
+        self.rig.validate()?;
         let o = &self.oracle;
         if !(o.spacing_m > 0.0 && o.spacing_m <= 0.01) {
             return Err(format!(
@@ -95,9 +96,11 @@ mod tests {
 
     #[test]
     fn bad_fields_are_named() {
-        let e = Config::from_toml_str("[probe]\nradius_m = -1.0\n", "c.toml").unwrap_err();
-        assert!(e.to_string().contains("probe.radius_m"), "{e}");
-        let e = Config::from_toml_str("[probe]\nradus_m = 1.0\n", "c.toml").unwrap_err();
+        let e = Config::from_toml_str("[rig.probe]\nradius_m = -1.0\n", "c.toml").unwrap_err();
+        assert!(e.to_string().contains("rig.probe.radius_m"), "{e}");
+        let e = Config::from_toml_str("[rig]\nmu_s = 0.3\nmu_k = 0.5\n", "c.toml").unwrap_err();
+        assert!(e.to_string().contains("rig.mu_k"), "{e}");
+        let e = Config::from_toml_str("[rig.probe]\nradus_m = 1.0\n", "c.toml").unwrap_err();
         assert!(e.to_string().contains("radus_m"), "{e}");
     }
 }

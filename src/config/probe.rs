@@ -100,7 +100,7 @@ impl ProbeConfig {
     pub fn validate(&self) -> Result<(), String> {
         if !(self.radius_m >= 0.0 && self.radius_m <= 0.01) {
             return Err(format!(
-                "field `probe.radius_m`: {} is outside 0 <= radius_m <= 0.01 m",
+                "field `rig.probe.radius_m`: {} is outside 0 <= radius_m <= 0.01 m",
                 self.radius_m
             ));
         }
@@ -108,7 +108,7 @@ impl ProbeConfig {
             && !((0.02..=5.0).contains(&l) && l > 2.0 * self.radius_m)
         {
             return Err(format!(
-                "field `probe.length_m`: {l} is outside 0.02 <= length_m <= 5 m (and more than twice radius_m)"
+                "field `rig.probe.length_m`: {l} is outside 0.02 <= length_m <= 5 m (and more than twice radius_m)"
             ));
         }
         Ok(())

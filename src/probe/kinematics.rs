@@ -1,0 +1,89 @@
+//! The arm's geometry and forward kinematics from joint angles.
+
+use crate::geometry::{Vec2, unit};
+use serde::{Deserialize, Serialize};
+
+/// A planar arm: base, two links and the probe (the last link), all revolute.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ArmGeometry {
+    /// Shoulder position, metres.
+    pub base: Vec2,
+    /// Upper-arm length (shoulder to elbow), metres.
+    pub link1_m: f64,
+    /// Forearm length (elbow to end joint), metres.
+    pub link2_m: f64,
+    /// Probe length (end joint to tip), metres.
+    pub probe_m: f64,
+    /// Probe radius, metres.
+    pub probe_radius_m: f64,
+}
+
+impl ArmGeometry {
+    /// Absolute link angles from joint angles.
+    pub fn link_angles(&self, q: [f64; 3]) -> [f64; 3] {
+        [q[0], q[0] + q[1], q[0] + q[1] + q[2]]
+    }
+    /// Elbow position.
+    pub fn elbow(&self, q: [f64; 3]) -> Vec2 {
+        self.base + unit(q[0]) * self.link1_m
+    }
+    /// End-joint position.
+    pub fn joint(&self, q: [f64; 3]) -> Vec2 {
+        let a = self.link_angles(q);
+        self.base + unit(a[0]) * self.link1_m + unit(a[1]) * self.link2_m
+    }
+    /// End-joint velocity.
+    pub fn joint_velocity(&self, q: [f64; 3], qd: [f64; 3]) -> Vec2 {
+        let j = self.jacobian(q);
+        j[0] * qd[0] + j[1] * qd[1]
+    }
+    /// Columns of the end joint's Jacobian with respect to the shoulder and elbow angles.
+    pub fn jacobian(&self, q: [f64; 3]) -> [Vec2; 2] {
+        let a = self.link_angles(q);
+        let perp = |t: f64| Vec2::new(-t.sin(), t.cos());
+        let c2 = perp(a[1]) * self.link2_m;
+        [perp(a[0]) * self.link1_m + c2, c2]
+    }
+    /// Probe direction (unit).
+    pub fn probe_dir(&self, q: [f64; 3]) -> Vec2 {
+        unit(self.link_angles(q)[2])
+    }
+    /// Joint angles (shoulder, elbow) that put the end joint at `p`, elbow on the side `elbow_sign`
+    /// (+1: elbow counter-clockwise of the base→joint line). `None` if out of reach.
+    pub fn inverse(&self, p: Vec2, elbow_sign: f64) -> Option<[f64; 2]> {
+        let d = p - self.base;
+        let r2 = d.norm_squared();
+        let (l1, l2) = (self.link1_m, self.link2_m);
+        let c = (r2 - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
+        if !(-1.0..=1.0).contains(&c) {
+            return None;
+        }
+        let q2 = -elbow_sign * c.acos();
+        let q1 = d.y.atan2(d.x) - (l2 * q2.sin()).atan2(l1 + l2 * q2.cos());
+        Some([q1, q2])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::v2;
+
+    #[test]
+    fn inverse_then_forward_is_identity() {
+        let arm = ArmGeometry {
+            base: v2(0.0, 1.0),
+            link1_m: 0.5,
+            link2_m: 0.4,
+            probe_m: 0.2,
+            probe_radius_m: 0.001,
+        };
+        for sign in [1.0, -1.0] {
+            let p = v2(0.3, 0.4);
+            let q = arm.inverse(p, sign).unwrap();
+            let back = arm.joint([q[0], q[1], 0.3]);
+            assert!((back - p).norm() < 1e-12);
+        }
+        assert!(arm.inverse(v2(5.0, 0.0), 1.0).is_none());
+    }
+}

@@ -1,0 +1,128 @@
+//! The probe interface: what a planner may command and what it may read back, nothing else.
+//!
+//! A [`Probe`] offers the paper's primitive motions and returns [`Sensors`] snapshots (joint
+//! angles and speeds, the end-joint torque sensor, tactile contacts along the probe). This module
+//! depends only on [`crate::geometry`]; the physics rig and the ideal geometric backend implement
+//! the trait elsewhere, so a planner written against it cannot reach a world, the oracle or the
+//! simulation.
+
+mod kinematics;
+mod sensors;
+
+pub use kinematics::ArmGeometry;
+pub use sensors::{Face, Sensors, TactileContact};
+
+use crate::geometry::Vec2;
+
+/// Sense of a rotation about the end joint (code convention: counter-clockwise positive).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+pub enum Turn {
+    /// Counter-clockwise (positive angle).
+    Ccw,
+    /// Clockwise (negative angle).
+    Cw,
+}
+
+impl Turn {
+    /// `+1` for counter-clockwise, `-1` for clockwise.
+    pub fn sign(self) -> f64 {
+        match self {
+            Turn::Ccw => 1.0,
+            Turn::Cw => -1.0,
+        }
+    }
+    /// The other sense.
+    pub fn reverse(self) -> Turn {
+        match self {
+            Turn::Ccw => Turn::Cw,
+            Turn::Cw => Turn::Ccw,
+        }
+    }
+}
+
+/// How a bounded motion ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum MotionEnd {
+    /// The probe touched something (force threshold crossed).
+    Contact,
+    /// The motion's distance or angle limit was reached without contact.
+    Limit,
+    /// The commanded motion stopped making progress (blocked).
+    Blocked,
+    /// The motion's simulated-time budget ran out.
+    Timeout,
+    /// The caller's stop predicate asked to stop.
+    Stopped,
+}
+
+/// What a primitive motion did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MotionOutcome {
+    /// Why it ended.
+    pub end: MotionEnd,
+    /// Distance (metres) or angle (radians) actually moved.
+    pub travelled: f64,
+    /// The sensors at the end.
+    pub sensors: Sensors,
+}
+
+/// Free rotation of the probe about the end joint, from probing torques each way.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RotationFreedom {
+    /// The probe turned counter-clockwise under a small counter-clockwise torque.
+    pub ccw_free: bool,
+    /// The probe turned clockwise under a small clockwise torque.
+    pub cw_free: bool,
+}
+
+/// The caller's verdict on one tracing sample.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TraceControl {
+    /// Keep tracing.
+    Continue,
+    /// Stop now.
+    Stop,
+}
+
+/// A tracing command: move the end joint along `direction` at `speed_mps` while the end joint
+/// applies a constant torque of `torque_sign · tau0` (code convention, counter-clockwise positive).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TraceCommand {
+    /// Unit direction of the end joint's motion.
+    pub direction: Vec2,
+    /// `+1.0` counter-clockwise, `-1.0` clockwise.
+    pub torque_sign: f64,
+    /// Largest end-joint travel, metres.
+    pub max_distance_m: f64,
+}
+
+/// A probe that a planner can drive: primitive motions in, sensor readings out.
+///
+/// Every motion is bounded in (simulated) time and returns an outcome; none may panic on any
+/// geometry.
+pub trait Probe {
+    /// The arm's own geometry (base, link lengths, probe length): needed for forward kinematics.
+    fn arm(&self) -> &ArmGeometry;
+    /// The latest sensor snapshot.
+    fn sensors(&self) -> &Sensors;
+    /// Move the end joint along the probe axis towards the tip until the tip touches or
+    /// `max_distance_m` is covered.
+    fn insert(&mut self, max_distance_m: f64) -> MotionOutcome;
+    /// Rotate the probe about the end joint (which stays put) until contact or `max_angle_rad`.
+    fn swing(&mut self, turn: Turn, max_angle_rad: f64) -> MotionOutcome;
+    /// Rotate the probe about the end joint by exactly `angle_rad` (signed, counter-clockwise
+    /// positive), stopping early only if blocked.
+    fn rotate_by(&mut self, angle_rad: f64) -> MotionOutcome;
+    /// Apply a small torque each way and report whether the probe turns.
+    fn rotation_freedom(&mut self) -> RotationFreedom;
+    /// Trace: move the end joint along a direction under constant end-joint torque, calling
+    /// `stop` with every sensor sample.
+    fn trace(
+        &mut self,
+        cmd: TraceCommand,
+        stop: &mut dyn FnMut(&Sensors) -> TraceControl,
+    ) -> MotionOutcome;
+    /// Retract along the probe axis by `retract_m`, then move through free space to put the end
+    /// joint at `joint` with the probe at `angle_rad`, touching nothing.
+    fn move_free(&mut self, retract_m: f64, joint: Vec2, angle_rad: f64) -> MotionOutcome;
+}

@@ -1,0 +1,254 @@
+//! `RigConfig`: every physical and control parameter of the rig, with units.
+
+use crate::config::ProbeConfig;
+use serde::{Deserialize, Serialize};
+
+/// A Cartesian impedance gain set for the end joint's position.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Gains {
+    /// Stiffness, N/m.
+    pub kp_n_per_m: f64,
+    /// Damping, N·s/m.
+    pub kd_ns_per_m: f64,
+}
+
+/// Which Cartesian gain set drives the end joint.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Drive {
+    /// The stiff gains: the end joint follows its set point closely.
+    #[default]
+    Stiff,
+    /// The compliant gains: a soft spring between set point and end joint (stick-slip shows).
+    Compliant,
+}
+
+/// The rig's configuration. All fields have defaults; see `src/config/default.toml`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RigConfig {
+    /// The probe's shape (length sized per world when absent).
+    pub probe: ProbeConfig,
+    /// Probe mass, kg.
+    pub probe_mass_kg: f64,
+    /// Upper-arm and forearm masses, kg (uniform rods).
+    pub link_masses_kg: [f64; 2],
+    /// Upper-arm and forearm lengths, metres; absent: sized per world (see `ArmLayout`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub link_lengths_m: Option<[f64; 2]>,
+    /// Shoulder position `[x, y]`, metres; absent: placed per world (see `ArmLayout`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub base_m: Option<[f64; 2]>,
+    /// Torque limits of the shoulder, elbow and end joint, N·m.
+    pub torque_limits_nm: [f64; 3],
+    /// Static friction coefficient (while a contact sticks).
+    pub mu_s: f64,
+    /// Kinetic friction coefficient (once a contact slips), `<= mu_s`.
+    pub mu_k: f64,
+    /// Tangential speed above which a contact counts as slipping, m/s.
+    pub slip_threshold_mps: f64,
+    /// Contact stiffness as a natural frequency, Hz (rapier's contact softness).
+    pub contact_hz: f64,
+    /// Contact damping ratio.
+    pub contact_damping_ratio: f64,
+    /// Time step, seconds.
+    pub dt_s: f64,
+    /// Solver iterations (substeps) per step.
+    pub solver_iterations: usize,
+    /// Which Cartesian gain set is active.
+    pub drive: Drive,
+    /// Stiff Cartesian gains.
+    pub stiff: Gains,
+    /// Compliant Cartesian gains.
+    pub compliant: Gains,
+    /// End-joint angle stiffness, N·m/rad.
+    pub angle_kp_nm_per_rad: f64,
+    /// End-joint angle damping, N·m·s/rad.
+    pub angle_kd_nms_per_rad: f64,
+    /// Reference torque `tau0` of the tracing law, N·m.
+    pub tau0_nm: f64,
+    /// Insertion (approach) speed of the end joint, m/s.
+    pub insert_speed_mps: f64,
+    /// Tracing speed of the end joint, m/s.
+    pub trace_speed_mps: f64,
+    /// Swing speed of the probe, rad/s.
+    pub swing_speed_radps: f64,
+    /// Free-space speed of the end joint, m/s.
+    pub free_speed_mps: f64,
+    /// Probing torque of `rotation_freedom`, N·m.
+    pub probe_torque_nm: f64,
+    /// Angle the probe must turn under the probing torque to count as free, radians.
+    pub free_turn_rad: f64,
+    /// Normal force above which a tactile contact is reported, N.
+    pub contact_threshold_n: f64,
+    /// Standard deviation of the noise on each tactile normal force, N (0: off).
+    pub force_noise_n: f64,
+    /// Standard deviation of the noise on the end-joint torque sensor, N·m (0: off).
+    pub torque_noise_nm: f64,
+    /// Tactile taxel spacing along the probe, metres (0: continuous).
+    pub taxel_spacing_m: f64,
+    /// Seed of the sensor noise.
+    pub noise_seed: u64,
+    /// Time a commanded motion may be blocked in contact before it counts as a jam, seconds.
+    pub jam_time_s: f64,
+    /// Simulated-time budget of one primitive motion, seconds.
+    pub primitive_timeout_s: f64,
+}
+
+impl Default for RigConfig {
+    /// ```
+    /// let c = pullsense::sim::RigConfig::default();
+    /// assert_eq!((c.mu_s, c.mu_k, c.tau0_nm, c.dt_s), (0.6, 0.5, 0.3, 0.001));
+    /// ```
+    fn default() -> Self {
+        RigConfig {
+            probe: ProbeConfig::default(),
+            probe_mass_kg: 0.05,
+            link_masses_kg: [1.0, 0.6],
+            link_lengths_m: None,
+            base_m: None,
+            torque_limits_nm: [60.0, 40.0, 3.0],
+            mu_s: 0.6,
+            mu_k: 0.5,
+            slip_threshold_mps: 0.002,
+            contact_hz: 500.0,
+            contact_damping_ratio: 1.0,
+            dt_s: 0.001,
+            solver_iterations: 4,
+            drive: Drive::Stiff,
+            stiff: Gains {
+                kp_n_per_m: 2000.0,
+                kd_ns_per_m: 100.0,
+            },
+            compliant: Gains {
+                kp_n_per_m: 200.0,
+                kd_ns_per_m: 2.0,
+            },
+            angle_kp_nm_per_rad: 20.0,
+            angle_kd_nms_per_rad: 0.2,
+            tau0_nm: 0.3,
+            insert_speed_mps: 0.05,
+            trace_speed_mps: 0.1,
+            swing_speed_radps: 0.6,
+            free_speed_mps: 0.3,
+            probe_torque_nm: 0.05,
+            free_turn_rad: 0.01,
+            contact_threshold_n: 0.05,
+            force_noise_n: 0.0,
+            torque_noise_nm: 0.0,
+            taxel_spacing_m: 0.0,
+            noise_seed: 0,
+            jam_time_s: 0.05,
+            primitive_timeout_s: 20.0,
+        }
+    }
+}
+
+impl RigConfig {
+    /// The active Cartesian gains.
+    pub fn gains(&self) -> Gains {
+        match self.drive {
+            Drive::Stiff => self.stiff,
+            Drive::Compliant => self.compliant,
+        }
+    }
+
+    /// Check every field; the message names the field and the rule.
+    pub fn validate(&self) -> Result<(), String> {
+        self.probe.validate()?;
+        let pos = |name: &str, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(format!("field `rig.{name}`: {v} must be a positive number"))
+            }
+        };
+        let nonneg = |name: &str, v: f64| {
+            if v.is_finite() && v >= 0.0 {
+                Ok(())
+            } else {
+                Err(format!("field `rig.{name}`: {v} must be >= 0"))
+            }
+        };
+        pos("probe_mass_kg", self.probe_mass_kg)?;
+        pos(
+            "link_masses_kg",
+            self.link_masses_kg[0].min(self.link_masses_kg[1]),
+        )?;
+        if let Some(l) = self.link_lengths_m {
+            pos("link_lengths_m", l[0].min(l[1]))?;
+        }
+        if let Some(b) = self.base_m
+            && !(b[0].is_finite() && b[1].is_finite())
+        {
+            return Err("field `rig.base_m`: must be two finite numbers".into());
+        }
+        for (i, &t) in self.torque_limits_nm.iter().enumerate() {
+            pos(&format!("torque_limits_nm[{i}]"), t)?;
+        }
+        nonneg("mu_s", self.mu_s)?;
+        nonneg("mu_k", self.mu_k)?;
+        if self.mu_k > self.mu_s {
+            return Err(format!(
+                "field `rig.mu_k`: {} must be <= mu_s = {}",
+                self.mu_k, self.mu_s
+            ));
+        }
+        if self.mu_s > 3.0 {
+            return Err(format!(
+                "field `rig.mu_s`: {} is outside 0 <= mu_s <= 3",
+                self.mu_s
+            ));
+        }
+        pos("slip_threshold_mps", self.slip_threshold_mps)?;
+        pos("contact_hz", self.contact_hz)?;
+        pos("contact_damping_ratio", self.contact_damping_ratio)?;
+        if !(self.dt_s > 0.0 && self.dt_s <= 0.01) {
+            return Err(format!(
+                "field `rig.dt_s`: {} is outside 0 < dt_s <= 0.01 s",
+                self.dt_s
+            ));
+        }
+        if !(1..=64).contains(&self.solver_iterations) {
+            return Err(format!(
+                "field `rig.solver_iterations`: {} is outside 1..=64",
+                self.solver_iterations
+            ));
+        }
+        for (name, g) in [("stiff", self.stiff), ("compliant", self.compliant)] {
+            pos(&format!("{name}.kp_n_per_m"), g.kp_n_per_m)?;
+            nonneg(&format!("{name}.kd_ns_per_m"), g.kd_ns_per_m)?;
+        }
+        pos("angle_kp_nm_per_rad", self.angle_kp_nm_per_rad)?;
+        nonneg("angle_kd_nms_per_rad", self.angle_kd_nms_per_rad)?;
+        pos("tau0_nm", self.tau0_nm)?;
+        if self.tau0_nm > self.torque_limits_nm[2] {
+            return Err(format!(
+                "field `rig.tau0_nm`: {} exceeds the end-joint torque limit {}",
+                self.tau0_nm, self.torque_limits_nm[2]
+            ));
+        }
+        for (name, v) in [
+            ("insert_speed_mps", self.insert_speed_mps),
+            ("trace_speed_mps", self.trace_speed_mps),
+            ("swing_speed_radps", self.swing_speed_radps),
+            ("free_speed_mps", self.free_speed_mps),
+            ("probe_torque_nm", self.probe_torque_nm),
+            ("free_turn_rad", self.free_turn_rad),
+            ("contact_threshold_n", self.contact_threshold_n),
+            ("jam_time_s", self.jam_time_s),
+            ("primitive_timeout_s", self.primitive_timeout_s),
+        ] {
+            pos(name, v)?;
+        }
+        for (name, v) in [
+            ("force_noise_n", self.force_noise_n),
+            ("torque_noise_nm", self.torque_noise_nm),
+            ("taxel_spacing_m", self.taxel_spacing_m),
+        ] {
+            nonneg(name, v)?;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,113 @@
+//! Counters the rig keeps while it runs (reported per run; never shown to the planner).
+
+use crate::geometry::Vec2;
+use serde::{Deserialize, Serialize};
+
+/// What the rig measured about the motion, beyond the sensors.
+///
+/// Definitions (evaluated every step):
+/// - `pushing_slide_m`: distance the tip contact point moved between consecutive steps that both
+///   had a tip contact, summed over steps in which the end joint's velocity had a component of more
+///   than 1 mm/s along the probe axis (towards the tip): sliding while pushing.
+/// - `jam_events`: episodes in which the end-joint set point moved but the end joint advanced along
+///   it at less than 20% of the commanded speed, in contact, for longer than `jam_time_s`.
+/// - `stick_slip_events`: within one steady motion (constant set-point velocity, tip in contact),
+///   each time the tip's tangential speed, having exceeded the slip threshold, fell below it and
+///   then rose above it again.
+/// - `max_penetration_m`: the deepest contact penetration seen (rapier's solver distance).
+/// - `sim_time_s`, `steps`: simulated time and physics steps.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Instruments {
+    /// Tip slide while pushing, metres.
+    pub pushing_slide_m: f64,
+    /// Jam episodes.
+    pub jam_events: u64,
+    /// Stick-slip cycles.
+    pub stick_slip_events: u64,
+    /// Deepest penetration, metres.
+    pub max_penetration_m: f64,
+    /// Simulated time, seconds.
+    pub sim_time_s: f64,
+    /// Physics steps.
+    pub steps: u64,
+}
+
+/// The per-step state behind [`Instruments`].
+#[derive(Debug, Clone, Default)]
+pub(crate) struct InstrumentState {
+    pub counts: Instruments,
+    prev_tip: Option<Vec2>,
+    prev_cmd_vel: Option<Vec2>,
+    blocked_s: f64,
+    jam_counted: bool,
+    seen_slip: bool,
+    stuck: bool,
+}
+
+/// One step's observations for the instruments.
+pub(crate) struct StepObservation {
+    pub dt: f64,
+    pub tip_point: Option<Vec2>,
+    pub tip_tangential_speed: f64,
+    pub in_contact: bool,
+    pub joint_vel: Vec2,
+    pub probe_dir: Vec2,
+    pub cmd_vel: Vec2,
+    pub penetration: f64,
+    pub slip_threshold: f64,
+    pub jam_time_s: f64,
+}
+
+impl InstrumentState {
+    pub fn observe(&mut self, o: &StepObservation) {
+        let c = &mut self.counts;
+        c.steps += 1;
+        c.sim_time_s += o.dt;
+        c.max_penetration_m = c.max_penetration_m.max(o.penetration);
+        if let (Some(now), Some(before)) = (o.tip_point, self.prev_tip)
+            && o.joint_vel.dot(&o.probe_dir) > 1e-3
+        {
+            c.pushing_slide_m += (now - before).norm();
+        }
+        self.prev_tip = o.tip_point;
+
+        let speed = o.cmd_vel.norm();
+        let steady = speed > 0.0 && self.prev_cmd_vel == Some(o.cmd_vel);
+        if !steady {
+            self.blocked_s = 0.0;
+            self.jam_counted = false;
+            self.seen_slip = false;
+            self.stuck = false;
+        }
+        self.prev_cmd_vel = Some(o.cmd_vel);
+        if speed > 0.0 && o.in_contact {
+            let progress = o.joint_vel.dot(&(o.cmd_vel / speed));
+            if progress < 0.2 * speed {
+                self.blocked_s += o.dt;
+                if self.blocked_s > o.jam_time_s && !self.jam_counted {
+                    c.jam_events += 1;
+                    self.jam_counted = true;
+                }
+            } else if progress > 0.5 * speed {
+                self.blocked_s = 0.0;
+                self.jam_counted = false;
+            }
+        } else {
+            self.blocked_s = 0.0;
+        }
+        if steady && o.tip_point.is_some() {
+            if o.tip_tangential_speed > o.slip_threshold {
+                if self.stuck {
+                    c.stick_slip_events += 1;
+                    self.stuck = false;
+                }
+                self.seen_slip = true;
+            } else if self.seen_slip {
+                self.stuck = true;
+            }
+        } else {
+            self.seen_slip = false;
+            self.stuck = false;
+        }
+    }
+}

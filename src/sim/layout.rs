@@ -1,0 +1,48 @@
+//! Where the arm stands and how long its links are, for a world.
+
+use super::RigConfig;
+use crate::geometry::{Vec2, v2};
+use crate::probe::ArmGeometry;
+use crate::world::World;
+
+/// The automatic arm layout for a world and probe length `probe_m`:
+///
+/// - the work box `R` spans the unknown contours and lids, widened by `L/2` on each side and
+///   raised by `L` above the highest lid end (where the end joint works, in `F`);
+/// - the shoulder stands above the middle of `R`, `0.25·width(R) + 0.1 m` above its top;
+/// - both links have length `D / 1.8`, where `D` is the farthest corner of `R` from the shoulder,
+///   so the arm reaches every point of `R` at no more than 90% extension.
+///
+/// `RigConfig::base_m` and `RigConfig::link_lengths_m` override either part.
+pub fn arm_layout(world: &World, cfg: &RigConfig, probe_m: f64) -> ArmGeometry {
+    let (mut lo, mut hi) = (
+        v2(f64::INFINITY, f64::INFINITY),
+        v2(f64::NEG_INFINITY, f64::NEG_INFINITY),
+    );
+    for &lid in world.lids() {
+        for &p in world.lid_contour(lid).points() {
+            lo = lo.inf(&p);
+            hi = hi.sup(&p);
+        }
+    }
+    let x0 = lo.x - 0.5 * probe_m;
+    let x1 = hi.x + 0.5 * probe_m;
+    let y0 = lo.y;
+    let y1 = hi.y + probe_m;
+    let base = match cfg.base_m {
+        Some(b) => v2(b[0], b[1]),
+        None => v2(0.5 * (x0 + x1), y1 + 0.25 * (x1 - x0) + 0.1),
+    };
+    let far = [v2(x0, y0), v2(x1, y0), v2(x0, y1), v2(x1, y1)]
+        .iter()
+        .map(|c: &Vec2| (c - base).norm())
+        .fold(0.0, f64::max);
+    let [l1, l2] = cfg.link_lengths_m.unwrap_or([far / 1.8, far / 1.8]);
+    ArmGeometry {
+        base,
+        link1_m: l1,
+        link2_m: l2,
+        probe_m,
+        probe_radius_m: cfg.probe.radius_m,
+    }
+}

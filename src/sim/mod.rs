@@ -1,0 +1,19 @@
+//! The physics rig: rapier2d world, arm, thin probe, stick-slip friction, torque-controlled joints,
+//! sensors, instruments and motion primitives. The only module that imports rapier.
+
+mod config;
+mod controller;
+mod friction;
+mod instruments;
+mod layout;
+mod primitives;
+mod rig;
+mod scene;
+
+pub use config::{Drive, Gains, RigConfig};
+pub use controller::{Command, Controller, EndGoal};
+pub use friction::StickSlipFriction;
+pub use instruments::Instruments;
+pub use layout::arm_layout;
+pub use rig::{Rig, RigContact, RigError};
+pub use scene::Scene;

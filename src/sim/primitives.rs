@@ -1,0 +1,290 @@
+//! The motion primitives on the rig, as the [`Probe`] trait: insert, swing, rotate, rotation
+//! freedom, trace and free moves. Each is bounded in simulated time and returns an outcome.
+
+use super::Rig;
+use super::controller::{Command, EndGoal};
+use crate::geometry::{Vec2, wrap_pi};
+use crate::probe::{
+    ArmGeometry, MotionEnd, MotionOutcome, Probe, RotationFreedom, Sensors, TraceCommand,
+    TraceControl, Turn,
+};
+
+/// Force at which a lagging set point counts as blocked, N.
+const BLOCK_FORCE_N: f64 = 20.0;
+/// Angle error at which a swing counts as blocked, radians.
+const BLOCK_ANGLE_RAD: f64 = 0.15;
+
+impl Rig {
+    fn dt(&self) -> f64 {
+        self.config().dt_s
+    }
+
+    fn block_lag_m(&self) -> f64 {
+        BLOCK_FORCE_N / self.config().gains().kp_n_per_m
+    }
+
+    fn steps_for(&self, seconds: f64) -> u64 {
+        (seconds / self.dt()).ceil() as u64
+    }
+
+    /// Hold the end joint where it is and the probe at its current angle for `seconds`.
+    pub fn hold(&mut self, seconds: f64) {
+        let s = self.sensors().clone();
+        let cmd = Command {
+            target: s.joint_pos,
+            target_vel: Vec2::zeros(),
+            end: EndGoal::Angle(s.probe_angle()),
+        };
+        for _ in 0..self.steps_for(seconds) {
+            self.step(cmd);
+        }
+    }
+
+    fn outcome(&mut self, end: MotionEnd, travelled: f64) -> MotionOutcome {
+        self.record_posture();
+        MotionOutcome {
+            end,
+            travelled,
+            sensors: self.sensors().clone(),
+        }
+    }
+
+    /// Drive the set point along `p0 + dir·d(t)` at `speed` until `done` says so.
+    fn linear<F>(
+        &mut self,
+        dir: Vec2,
+        speed: f64,
+        max_d: f64,
+        end: EndGoal,
+        mut done: F,
+    ) -> (MotionEnd, f64)
+    where
+        F: FnMut(&Sensors, f64) -> Option<MotionEnd>,
+    {
+        let p0 = self.sensors().joint_pos;
+        let dt = self.dt();
+        let timeout = self.steps_for(self.config().primitive_timeout_s);
+        let lag_max = self.block_lag_m();
+        let mut d = 0.0;
+        for _ in 0..timeout {
+            d = (d + speed * dt).min(max_d);
+            let moving = d < max_d;
+            let target = p0 + dir * d;
+            let vel = if moving { dir * speed } else { Vec2::zeros() };
+            self.step(Command {
+                target,
+                target_vel: vel,
+                end,
+            });
+            let s = self.sensors();
+            let travelled = (s.joint_pos - p0).dot(&dir);
+            if let Some(e) = done(s, travelled) {
+                return (e, travelled);
+            }
+            if (target - s.joint_pos).norm() > lag_max {
+                return (MotionEnd::Blocked, travelled);
+            }
+            if !moving && (target - s.joint_pos).norm() < 5e-4 {
+                return (MotionEnd::Limit, travelled);
+            }
+        }
+        let travelled = (self.sensors().joint_pos - p0).dot(&dir);
+        (MotionEnd::Timeout, travelled)
+    }
+
+    /// Turn the probe about the held end joint towards `a0 + delta`; `stop_on_contact` ends the
+    /// turn at the first new contact.
+    fn turn(&mut self, delta: f64, stop_on_contact: bool) -> (MotionEnd, f64) {
+        let s0 = self.sensors().clone();
+        let (p0, a0) = (s0.joint_pos, s0.probe_angle());
+        let w = self.config().swing_speed_radps;
+        let dt = self.dt();
+        let timeout = self.steps_for(self.config().primitive_timeout_s);
+        let sign = delta.signum();
+        let mut released = !s0.in_contact();
+        let mut a = 0.0f64;
+        for _ in 0..timeout {
+            a = (a + w * dt).min(delta.abs());
+            self.step(Command {
+                target: p0,
+                target_vel: Vec2::zeros(),
+                end: EndGoal::Angle(a0 + sign * a),
+            });
+            let s = self.sensors();
+            let turned = wrap_pi(s.probe_angle() - a0) * sign;
+            if !s.in_contact() {
+                released = true;
+            }
+            if stop_on_contact && released && s.in_contact() {
+                return (MotionEnd::Contact, turned.abs());
+            }
+            if a - turned > BLOCK_ANGLE_RAD {
+                return (MotionEnd::Blocked, turned.abs());
+            }
+            if a >= delta.abs() && (a - turned).abs() < 2e-3 {
+                return (MotionEnd::Limit, turned.abs());
+            }
+        }
+        let turned = wrap_pi(self.sensors().probe_angle() - a0).abs();
+        (MotionEnd::Timeout, turned)
+    }
+}
+
+impl Probe for Rig {
+    fn arm(&self) -> &ArmGeometry {
+        Rig::arm(self)
+    }
+
+    fn sensors(&self) -> &Sensors {
+        Rig::sensors(self)
+    }
+
+    fn insert(&mut self, max_distance_m: f64) -> MotionOutcome {
+        let s0 = Rig::sensors(self).clone();
+        let (dir, angle) = (s0.probe_dir, s0.probe_angle());
+        let speed = self.config().insert_speed_mps;
+        let (end, travelled) =
+            self.linear(dir, speed, max_distance_m, EndGoal::Angle(angle), |s, _| {
+                s.in_contact().then_some(MotionEnd::Contact)
+            });
+        // Stop the set point where the joint is: the tip rests on what it touched.
+        self.hold(0.01);
+        self.outcome(end, travelled)
+    }
+
+    fn swing(&mut self, turn: Turn, max_angle_rad: f64) -> MotionOutcome {
+        let (end, turned) = self.turn(turn.sign() * max_angle_rad.abs(), true);
+        self.hold(0.01);
+        self.outcome(end, turned)
+    }
+
+    fn rotate_by(&mut self, angle_rad: f64) -> MotionOutcome {
+        let (end, turned) = self.turn(angle_rad, false);
+        self.outcome(end, turned)
+    }
+
+    fn rotation_freedom(&mut self) -> RotationFreedom {
+        let s0 = Rig::sensors(self).clone();
+        let (p0, a0) = (s0.joint_pos, s0.probe_angle());
+        let tau = self.config().probe_torque_nm;
+        let need = self.config().free_turn_rad;
+        let mut free = [false; 2];
+        for (k, sign) in [1.0, -1.0].into_iter().enumerate() {
+            for _ in 0..self.steps_for(0.15) {
+                self.step(Command {
+                    target: p0,
+                    target_vel: Vec2::zeros(),
+                    end: EndGoal::Torque(sign * tau),
+                });
+                if wrap_pi(Rig::sensors(self).probe_angle() - a0) * sign >= need {
+                    free[k] = true;
+                    break;
+                }
+            }
+            for _ in 0..self.steps_for(0.1) {
+                self.step(Command {
+                    target: p0,
+                    target_vel: Vec2::zeros(),
+                    end: EndGoal::Angle(a0),
+                });
+            }
+        }
+        RotationFreedom {
+            ccw_free: free[0],
+            cw_free: free[1],
+        }
+    }
+
+    fn trace(
+        &mut self,
+        cmd: TraceCommand,
+        stop: &mut dyn FnMut(&Sensors) -> TraceControl,
+    ) -> MotionOutcome {
+        let dir = cmd.direction.normalize();
+        let speed = self.config().trace_speed_mps;
+        let torque = cmd.torque_sign.signum() * self.config().tau0_nm;
+        let (end, travelled) = self.linear(
+            dir,
+            speed,
+            cmd.max_distance_m,
+            EndGoal::Torque(torque),
+            |s, _| (stop(s) == TraceControl::Stop).then_some(MotionEnd::Stopped),
+        );
+        self.hold(0.005);
+        self.outcome(end, travelled)
+    }
+
+    fn move_free(&mut self, retract_m: f64, joint: Vec2, angle_rad: f64) -> MotionOutcome {
+        let s0 = Rig::sensors(self).clone();
+        let speed = self.config().free_speed_mps;
+        let a0 = s0.probe_angle();
+        if retract_m > 0.0 {
+            self.linear(
+                -s0.probe_dir,
+                speed.min(0.1),
+                retract_m,
+                EndGoal::Angle(a0),
+                |_, _| None,
+            );
+        }
+        let p1 = Rig::sensors(self).joint_pos;
+        let a1 = Rig::sensors(self).probe_angle();
+        let da = wrap_pi(angle_rad - a1);
+        let dist = (joint - p1).norm();
+        let duration = (dist / speed)
+            .max(da.abs() / self.config().swing_speed_radps)
+            .max(self.dt());
+        let n = self.steps_for(duration);
+        let dir = if dist > 0.0 {
+            (joint - p1) / dist
+        } else {
+            Vec2::zeros()
+        };
+        let mut end = MotionEnd::Limit;
+        for i in 1..=n {
+            let f = i as f64 / n as f64;
+            let vel = if i < n {
+                dir * (dist / duration)
+            } else {
+                Vec2::zeros()
+            };
+            self.step(Command {
+                target: p1 + (joint - p1) * f,
+                target_vel: vel,
+                end: EndGoal::Angle(a1 + da * f),
+            });
+            if Rig::sensors(self).in_contact() {
+                end = MotionEnd::Contact;
+                break;
+            }
+        }
+        if end == MotionEnd::Limit {
+            let cmd = Command {
+                target: joint,
+                target_vel: Vec2::zeros(),
+                end: EndGoal::Angle(angle_rad),
+            };
+            let mut settled = false;
+            for _ in 0..self.steps_for(1.0) {
+                self.step(cmd);
+                let s = Rig::sensors(self);
+                if s.in_contact() {
+                    end = MotionEnd::Contact;
+                    break;
+                }
+                if (s.joint_pos - joint).norm() < 5e-4
+                    && wrap_pi(s.probe_angle() - angle_rad).abs() < 2e-3
+                    && s.joint_vel.norm() < 5e-3
+                {
+                    settled = true;
+                    break;
+                }
+            }
+            if end == MotionEnd::Limit && !settled {
+                end = MotionEnd::Timeout;
+            }
+        }
+        let travelled = (Rig::sensors(self).joint_pos - p1).norm();
+        self.outcome(end, travelled)
+    }
+}

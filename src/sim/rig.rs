@@ -1,0 +1,334 @@
+//! The `Rig`: one rapier world with the arm and probe, stepped under joint torques only.
+
+use super::RigConfig;
+use super::controller::{Command, Controller, EndGoal};
+use super::friction::StickSlipFriction;
+use super::instruments::{InstrumentState, Instruments, StepObservation};
+use super::layout::arm_layout;
+use super::scene::{Scene, p64};
+use crate::geometry::{Vec2, wrap_pi};
+use crate::probe::{ArmGeometry, Face, Sensors, TactileContact};
+use crate::world::World;
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use thiserror::Error;
+
+/// Why a rig could not be built.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum RigError {
+    /// A configuration field breaks its rule.
+    #[error("{0}")]
+    Config(String),
+    /// The arm cannot put the end joint where asked.
+    #[error("the end joint cannot reach ({x:.3}, {y:.3}) m from the base")]
+    Unreachable {
+        /// Target x, metres.
+        x: f64,
+        /// Target y, metres.
+        y: f64,
+    },
+}
+
+/// A contact as the rig sees it (world frame; richer than what the planner gets).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RigContact {
+    /// Contact point on the probe's surface, metres.
+    pub point: Vec2,
+    /// Normal force, newtons.
+    pub normal_force_n: f64,
+    /// Force the environment applies to the probe, newtons.
+    pub force_on_probe: Vec2,
+    /// Penetration depth (positive when overlapping), metres.
+    pub penetration_m: f64,
+    /// Distance from the end joint along the probe axis, metres.
+    pub s_m: f64,
+    /// Face of the probe.
+    pub face: Face,
+    /// Tangential slip speed at the point, m/s.
+    pub slip_mps: f64,
+}
+
+/// The physics rig: a planar three-joint arm whose last link is a thin capsule probe, on a static
+/// environment built from a [`World`], driven only by joint torques.
+pub struct Rig {
+    scene: Scene,
+    cfg: RigConfig,
+    hooks: StickSlipFriction,
+    ctrl: Controller,
+    sensors: Sensors,
+    contacts: Vec<RigContact>,
+    inst: InstrumentState,
+    rng: ChaCha8Rng,
+    cmd: Command,
+    postures: Vec<(Vec2, Vec2)>,
+}
+
+impl Rig {
+    /// Build a rig for `world`; the end joint starts above the middle of the first lid,
+    /// `0.6·L` above it, with the probe pointing straight down.
+    pub fn new(world: &World, cfg: &RigConfig) -> Result<Rig, RigError> {
+        cfg.validate().map_err(RigError::Config)?;
+        let shape = cfg.probe.shape_for(world);
+        let arm = arm_layout(world, cfg, shape.length_m);
+        let (a, b) = world.lid_points(world.lids()[0]);
+        let start = (a + b) * 0.5 + Vec2::new(0.0, 0.6 * shape.length_m + 0.02);
+        let q = Self::ik(&arm, start, -std::f64::consts::FRAC_PI_2)?;
+        let scene = Scene::build(world, arm, cfg, q);
+        let ctrl = Controller {
+            gains: cfg.gains(),
+            angle_kp: cfg.angle_kp_nm_per_rad,
+            angle_kd: cfg.angle_kd_nms_per_rad,
+            limits: cfg.torque_limits_nm,
+        };
+        let hooks = StickSlipFriction {
+            mu_s: cfg.mu_s as f32,
+            mu_k: cfg.mu_k as f32,
+            slip_threshold_mps: cfg.slip_threshold_mps as f32,
+        };
+        let cmd = Command {
+            target: start,
+            target_vel: Vec2::zeros(),
+            end: EndGoal::Angle(-std::f64::consts::FRAC_PI_2),
+        };
+        let mut rig = Rig {
+            scene,
+            cfg: cfg.clone(),
+            hooks,
+            ctrl,
+            sensors: Sensors::default(),
+            contacts: Vec::new(),
+            inst: InstrumentState::default(),
+            rng: ChaCha8Rng::seed_from_u64(cfg.noise_seed),
+            cmd,
+            postures: Vec::new(),
+        };
+        rig.read_sensors();
+        Ok(rig)
+    }
+
+    fn ik(arm: &ArmGeometry, joint: Vec2, angle: f64) -> Result<[f64; 3], RigError> {
+        // Elbow on the far side from the world (up), whichever sign that is here.
+        let pick = [1.0, -1.0]
+            .iter()
+            .filter_map(|&s| arm.inverse(joint, s))
+            .max_by(|p, q| {
+                let e = |a: &[f64; 2]| arm.elbow([a[0], a[1], 0.0]).y;
+                e(p).total_cmp(&e(q))
+            })
+            .ok_or(RigError::Unreachable {
+                x: joint.x,
+                y: joint.y,
+            })?;
+        Ok([pick[0], pick[1], wrap_pi(angle - pick[0] - pick[1])])
+    }
+
+    /// Put the end joint at `joint` with the probe at absolute `angle` at rest (a reset: the only
+    /// teleport a run may do).
+    pub fn reset(&mut self, joint: Vec2, angle: f64) -> Result<(), RigError> {
+        let q = Self::ik(&self.scene.arm, joint, angle)?;
+        self.scene.teleport(q);
+        self.cmd = Command {
+            target: joint,
+            target_vel: Vec2::zeros(),
+            end: EndGoal::Angle(angle),
+        };
+        self.read_sensors();
+        Ok(())
+    }
+
+    /// The configuration it runs with.
+    pub fn config(&self) -> &RigConfig {
+        &self.cfg
+    }
+
+    /// The arm geometry.
+    pub fn arm(&self) -> &ArmGeometry {
+        &self.scene.arm
+    }
+
+    /// The latest sensor snapshot.
+    pub fn sensors(&self) -> &Sensors {
+        &self.sensors
+    }
+
+    /// The latest contacts in full (for instrumentation and tests, not for planners).
+    pub fn contacts(&self) -> &[RigContact] {
+        &self.contacts
+    }
+
+    /// The counters so far.
+    pub fn instruments(&self) -> Instruments {
+        self.inst.counts
+    }
+
+    /// The last command.
+    pub fn command(&self) -> Command {
+        self.cmd
+    }
+
+    /// Postures recorded at the end of each primitive: `(end joint, tip)`.
+    pub fn postures(&self) -> &[(Vec2, Vec2)] {
+        &self.postures
+    }
+
+    pub(crate) fn record_posture(&mut self) {
+        let s = &self.sensors;
+        self.postures.push((
+            s.joint_pos,
+            s.joint_pos + s.probe_dir * self.scene.arm.probe_m,
+        ));
+    }
+
+    /// The probe's world-frame tip point (axis end plus radius).
+    pub fn tip_point(&self) -> Vec2 {
+        self.sensors.joint_pos + self.sensors.probe_dir * self.scene.arm.probe_m
+    }
+
+    /// Joint angles and speeds, the probe's absolute angle and angular speed, from the bodies.
+    fn joint_state(&self) -> ([f64; 3], [f64; 3], f64, f64) {
+        let (ang, w) = self.scene.link_state();
+        let q = [ang[0], wrap_pi(ang[1] - ang[0]), wrap_pi(ang[2] - ang[1])];
+        let qd = [w[0], w[1] - w[0], w[2] - w[1]];
+        (q, qd, ang[2], w[2])
+    }
+
+    /// One physics step under `cmd`: torques from the controller, the step, then the sensors.
+    pub fn step(&mut self, cmd: Command) -> &Sensors {
+        self.cmd = cmd;
+        let (q, qd, pa, pw) = self.joint_state();
+        let tau = self.ctrl.torques(&self.scene.arm, &cmd, q, qd, pa, pw);
+        self.scene.apply_joint_torques(tau);
+        self.scene.physics.step_with_events(&self.hooks, &());
+        self.read_sensors();
+        let tip = self
+            .contacts
+            .iter()
+            .filter(|c| c.face == Face::Tip)
+            .max_by(|a, b| a.normal_force_n.total_cmp(&b.normal_force_n));
+        let obs = StepObservation {
+            dt: self.cfg.dt_s,
+            tip_point: tip.map(|c| c.point),
+            tip_tangential_speed: tip.map(|c| c.slip_mps).unwrap_or(0.0),
+            in_contact: !self.contacts.is_empty(),
+            joint_vel: self.sensors.joint_vel,
+            probe_dir: self.sensors.probe_dir,
+            cmd_vel: cmd.target_vel,
+            penetration: self
+                .contacts
+                .iter()
+                .map(|c| c.penetration_m)
+                .fold(0.0, f64::max),
+            slip_threshold: self.cfg.slip_threshold_mps,
+            jam_time_s: self.cfg.jam_time_s,
+        };
+        self.inst.observe(&obs);
+        &self.sensors
+    }
+
+    fn gauss(&mut self, sigma: f64) -> f64 {
+        if sigma <= 0.0 {
+            return 0.0;
+        }
+        let u1: f64 = self.rng.random::<f64>().max(1e-300);
+        let u2: f64 = self.rng.random::<f64>();
+        sigma * (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    }
+
+    fn read_sensors(&mut self) {
+        let (q, qd, _, _) = self.joint_state();
+        let arm = self.scene.arm;
+        let joint_pos = arm.joint(q);
+        let probe_dir = arm.probe_dir(q);
+        let dt = self.cfg.dt_s;
+        let physics = &self.scene.physics;
+        let probe_body = &physics.bodies[self.scene.bodies[3]];
+        let pose = *probe_body.position();
+        let r = arm.probe_radius_m.max(1e-4);
+        let axis_end = (arm.probe_m - r).max(r);
+        let mut contacts = Vec::new();
+        let mut torque = 0.0;
+        if let Some(pair) = physics
+            .narrow_phase
+            .contact_pair(self.scene.ground, self.scene.probe_collider)
+        {
+            let probe_is_2 = pair.collider2 == self.scene.probe_collider;
+            for m in pair.manifolds() {
+                let n = m.data.normal;
+                let t = Vector::new(-n.y, n.x);
+                for sc in m.data.solver_contacts.iter() {
+                    let id = sc.contact_indices()[0] as usize;
+                    let Some(pt) = m.points.get(id) else { continue };
+                    let imp = pt.data.impulse as f64;
+                    if imp <= 0.0 {
+                        continue; // speculative contact: no force
+                    }
+                    let timp = pt.data.tangent_impulse[0] as f64;
+                    let (w1, w2) = m.data.solver_contact_world_points(sc, &physics.bodies);
+                    let on_probe = if probe_is_2 { w2 } else { w1 };
+                    // Force on collider 2 is +n·impulse + t·tangent_impulse with t = perp(n) (checked by the
+                    // torque balance in tests/rig_pulling.rs).
+                    let f2 = p64(n) * imp + p64(t) * timp;
+                    let f = if probe_is_2 { f2 } else { -f2 } / dt;
+                    let point = p64(on_probe);
+                    let local = pose.inverse_transform_point(on_probe);
+                    let s = (local.x as f64).clamp(0.0, arm.probe_m);
+                    let face = if local.x as f64 >= axis_end - 1e-5 {
+                        Face::Tip
+                    } else if local.y > 0.0 {
+                        Face::Left
+                    } else {
+                        Face::Right
+                    };
+                    let vel = p64(probe_body.velocity_at_point(on_probe));
+                    let nn = p64(n);
+                    let slip = (vel - nn * vel.dot(&nn)).norm();
+                    let d = point - joint_pos;
+                    torque += d.x * f.y - d.y * f.x;
+                    contacts.push(RigContact {
+                        point,
+                        normal_force_n: imp / dt,
+                        force_on_probe: f,
+                        penetration_m: (-sc.dist as f64).max(0.0),
+                        s_m: s,
+                        face,
+                        slip_mps: slip,
+                    });
+                }
+            }
+        }
+        let threshold = self.cfg.contact_threshold_n;
+        let spacing = self.cfg.taxel_spacing_m;
+        let mut tactile = Vec::new();
+        for c in &contacts {
+            let force = c.normal_force_n + self.gauss(self.cfg.force_noise_n);
+            if force < threshold {
+                continue;
+            }
+            let s = if spacing > 0.0 {
+                ((c.s_m / spacing).round() * spacing).min(arm.probe_m)
+            } else {
+                c.s_m
+            };
+            tactile.push(TactileContact {
+                s_m: s,
+                face: c.face,
+                normal_force_n: force,
+            });
+        }
+        let torque_noise = self.gauss(self.cfg.torque_noise_nm);
+        self.contacts = contacts;
+        self.sensors = Sensors {
+            time_s: self.inst.counts.sim_time_s,
+            joint_angles: q,
+            joint_speeds: qd,
+            end_torque_nm: torque + torque_noise,
+            contacts: tactile,
+            joint_pos,
+            joint_vel: arm.joint_velocity(q, qd),
+            probe_dir,
+        };
+    }
+}
+
+use rapier2d::prelude::Vector;

@@ -1,0 +1,191 @@
+//! Pulling and pushing a probe on a flat floor: the physics the paper's thesis rests on.
+//!
+//! `phi` is the probe's angle from the surface normal, the angle in the quasi-static law
+//! `N = (tau0/L)/(sin phi + mu cos phi)` and in the jam condition `tan phi < mu`.
+
+mod common;
+
+use pullsense::geometry::{Vec2, v2};
+use pullsense::sim::{Command, Drive, EndGoal, Rig, RigConfig};
+use pullsense::world::World;
+
+const FLOOR_Y: f64 = -0.08;
+const L: f64 = 0.2;
+
+fn flat_pit() -> World {
+    common::world_of(&[
+        [-0.9, 0.0],
+        [-0.8, 0.0],
+        [-0.8, FLOOR_Y],
+        [0.8, FLOOR_Y],
+        [0.8, 0.0],
+        [0.9, 0.0],
+    ])
+}
+
+fn config(mu_s: f64, mu_k: f64) -> RigConfig {
+    let mut c = RigConfig {
+        mu_s,
+        mu_k,
+        ..RigConfig::default()
+    };
+    c.probe.length_m = Some(L);
+    c
+}
+
+struct Drag {
+    tip_speed: Vec<f64>,
+    normal: Vec<f64>,
+    max_pen: f64,
+    tip_travel: f64,
+    commanded: f64,
+    sensed_torque: Vec<f64>,
+}
+
+/// Drag the end joint horizontally by `dx` at `speed` with the tip on the floor at `phi` from the
+/// normal. `pull` moves the joint away from the tip.
+fn drag(cfg: &RigConfig, phi_deg: f64, pull: bool, speed: f64, dx: f64) -> (Drag, Rig) {
+    let world = flat_pit();
+    let mut rig = Rig::new(&world, cfg).unwrap();
+    let phi = phi_deg.to_radians();
+    let r = cfg.probe.radius_m;
+    let dir = v2(phi.sin(), -phi.cos());
+    let p0 = v2(0.2, FLOOR_Y + (L - r) * phi.cos() + r + 0.0005);
+    rig.reset(p0, dir.y.atan2(dir.x)).unwrap();
+    let tau = -cfg.tau0_nm; // clockwise: presses the tip (right of the joint) down
+    // Settle onto the floor.
+    let hold = Command {
+        target: p0 - v2(0.0, 0.0005),
+        target_vel: Vec2::zeros(),
+        end: EndGoal::Torque(tau),
+    };
+    for _ in 0..300 {
+        rig.step(hold);
+    }
+    let sign = if pull { -1.0 } else { 1.0 };
+    let v = v2(sign * speed, 0.0);
+    let start = hold.target;
+    let n = (dx / speed / cfg.dt_s) as usize;
+    let tip0 = rig
+        .contacts()
+        .iter()
+        .find(|c| c.face == pullsense::probe::Face::Tip)
+        .map(|c| c.point);
+    let mut out = Drag {
+        tip_speed: vec![],
+        normal: vec![],
+        max_pen: 0.0,
+        tip_travel: 0.0,
+        commanded: dx,
+        sensed_torque: vec![],
+    };
+    let mut last_tip = tip0;
+    for i in 1..=n {
+        let target = start + v * (i as f64 * cfg.dt_s);
+        rig.step(Command {
+            target,
+            target_vel: v,
+            end: EndGoal::Torque(tau),
+        });
+        // Measure the steady part: skip the first fifth.
+        let tip = rig
+            .contacts()
+            .iter()
+            .find(|c| c.face == pullsense::probe::Face::Tip)
+            .copied();
+        if let Some(t) = tip {
+            last_tip = Some(t.point);
+        }
+        if i > n / 5 {
+            if let Some(t) = tip {
+                out.tip_speed.push(t.slip_mps);
+            }
+            out.normal
+                .push(rig.contacts().iter().map(|c| c.normal_force_n).sum());
+            out.sensed_torque.push(rig.sensors().end_torque_nm);
+            out.max_pen = out.max_pen.max(
+                rig.contacts()
+                    .iter()
+                    .map(|c| c.penetration_m)
+                    .fold(0.0, f64::max),
+            );
+        }
+    }
+    if let (Some(a), Some(b)) = (tip0, last_tip) {
+        out.tip_travel = (b - a).norm();
+    }
+    (out, rig)
+}
+
+fn mean(v: &[f64]) -> f64 {
+    v.iter().sum::<f64>() / v.len().max(1) as f64
+}
+
+fn std(v: &[f64]) -> f64 {
+    let m = mean(v);
+    (v.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / v.len().max(1) as f64).sqrt()
+}
+
+#[test]
+fn pulling_is_steady_and_presses_with_the_quasi_static_force() {
+    let cfg = config(0.8, 0.8);
+    for phi in [30.0, 53.0] {
+        let (d, _) = drag(&cfg, phi, true, 0.1, 0.15);
+        let p = f64::to_radians(phi);
+        let expect = (cfg.tau0_nm / L) / (p.sin() + 0.8 * p.cos());
+        let n = mean(&d.normal);
+        let (vm, vs) = (mean(&d.tip_speed), std(&d.tip_speed));
+        println!(
+            "phi {phi}: N {n:.4} vs {expect:.4}, tip speed {vm:.4} ± {vs:.5}, pen {:.2e}, torque {:.4}",
+            d.max_pen,
+            mean(&d.sensed_torque)
+        );
+        assert!(d.tip_speed.len() > 1000, "tip lost contact");
+        assert!(vs < 0.05 * vm, "tip speed {vm} ± {vs}");
+        assert!((n - expect).abs() <= 0.03 * expect, "N {n} vs {expect}");
+        assert!(d.max_pen <= 2e-4, "penetration {}", d.max_pen);
+        // The torque sensor feels the contact balancing the commanded torque.
+        assert!((mean(&d.sensed_torque) - cfg.tau0_nm).abs() < 0.05 * cfg.tau0_nm);
+    }
+}
+
+#[test]
+fn pushing_jams_inside_the_friction_cone_and_slides_outside_it() {
+    let cfg = config(0.8, 0.8);
+    let (d30, _) = drag(&cfg, 30.0, false, 0.1, 0.1);
+    let (d53, _) = drag(&cfg, 53.0, false, 0.1, 0.1);
+    let (d0, _) = drag(&config(0.0, 0.0), 30.0, false, 0.1, 0.1);
+    println!(
+        "push 30: {:.4} / {:.4}; push 53: {:.4}; mu 0: {:.4}",
+        d30.tip_travel, d30.commanded, d53.tip_travel, d0.tip_travel
+    );
+    assert!(
+        d30.tip_travel < 0.2 * d30.commanded,
+        "30° push travelled {}",
+        d30.tip_travel
+    );
+    assert!(
+        d53.tip_travel > 0.8 * d53.commanded,
+        "53° push travelled {}",
+        d53.tip_travel
+    );
+    assert!(
+        d0.tip_travel > 0.8 * d0.commanded,
+        "frictionless push travelled {}",
+        d0.tip_travel
+    );
+}
+
+#[test]
+fn a_compliant_drive_stick_slips_and_a_stiff_one_does_not() {
+    let mut soft = config(0.9, 0.5);
+    soft.drive = Drive::Compliant;
+    let (_, rig) = drag(&soft, 45.0, true, 0.003, 0.03);
+    let soft_events = rig.instruments().stick_slip_events;
+    let stiff = config(0.9, 0.5);
+    let (_, rig) = drag(&stiff, 45.0, true, 0.003, 0.03);
+    let stiff_events = rig.instruments().stick_slip_events;
+    println!("stick-slip: compliant {soft_events}, stiff {stiff_events}");
+    assert!(soft_events > 0);
+    assert_eq!(stiff_events, 0);
+}
