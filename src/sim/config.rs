@@ -80,6 +80,8 @@ pub struct RigConfig {
     pub probe_torque_nm: f64,
     /// Angle the probe must turn under the probing torque to count as free, radians.
     pub free_turn_rad: f64,
+    /// Force with which an insertion leaves the tip resting on what it touched, N.
+    pub contact_preload_n: f64,
     /// Normal force above which a tactile contact is reported, N.
     pub contact_threshold_n: f64,
     /// Standard deviation of the noise on each tactile normal force, N (0: off).
@@ -134,6 +136,7 @@ impl Default for RigConfig {
             free_speed_mps: 0.3,
             probe_torque_nm: 0.05,
             free_turn_rad: 0.01,
+            contact_preload_n: 0.5,
             contact_threshold_n: 0.05,
             force_noise_n: 0.0,
             torque_noise_nm: 0.0,
@@ -237,6 +240,7 @@ impl RigConfig {
             ("probe_torque_nm", self.probe_torque_nm),
             ("free_turn_rad", self.free_turn_rad),
             ("contact_threshold_n", self.contact_threshold_n),
+            ("contact_preload_n", self.contact_preload_n),
             ("jam_time_s", self.jam_time_s),
             ("primitive_timeout_s", self.primitive_timeout_s),
         ] {

@@ -4,6 +4,7 @@
 mod config;
 mod controller;
 mod friction;
+mod friction_lab;
 mod instruments;
 mod layout;
 mod primitives;
@@ -13,6 +14,7 @@ mod scene;
 pub use config::{Drive, Gains, RigConfig};
 pub use controller::{Command, Controller, EndGoal};
 pub use friction::StickSlipFriction;
+pub use friction_lab::{FrictionLab, LabDrive, LabSample};
 pub use instruments::Instruments;
 pub use layout::arm_layout;
 pub use rig::{Rig, RigContact, RigError};

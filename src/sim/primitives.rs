@@ -11,6 +11,8 @@ use crate::probe::{
 
 /// Force at which a lagging set point counts as blocked, N.
 const BLOCK_FORCE_N: f64 = 20.0;
+/// Turn after which a swing's contacts count as new, radians.
+const RELEASE_ANGLE_RAD: f64 = 0.02;
 /// Angle error at which a swing counts as blocked, radians.
 const BLOCK_ANGLE_RAD: f64 = 0.15;
 
@@ -34,6 +36,20 @@ impl Rig {
             target: s.joint_pos,
             target_vel: Vec2::zeros(),
             end: EndGoal::Angle(s.probe_angle()),
+        };
+        for _ in 0..self.steps_for(seconds) {
+            self.step(cmd);
+        }
+    }
+
+    /// Hold the set point `preload_n / kp` beyond the joint along `dir` for `seconds`.
+    fn preload(&mut self, dir: Vec2, angle: f64, seconds: f64) {
+        let p = self.sensors().joint_pos
+            + dir * (self.config().contact_preload_n / self.config().gains().kp_n_per_m);
+        let cmd = Command {
+            target: p,
+            target_vel: Vec2::zeros(),
+            end: EndGoal::Angle(angle),
         };
         for _ in 0..self.steps_for(seconds) {
             self.step(cmd);
@@ -101,7 +117,6 @@ impl Rig {
         let dt = self.dt();
         let timeout = self.steps_for(self.config().primitive_timeout_s);
         let sign = delta.signum();
-        let mut released = !s0.in_contact();
         let mut a = 0.0f64;
         for _ in 0..timeout {
             a = (a + w * dt).min(delta.abs());
@@ -112,10 +127,8 @@ impl Rig {
             });
             let s = self.sensors();
             let turned = wrap_pi(s.probe_angle() - a0) * sign;
-            if !s.in_contact() {
-                released = true;
-            }
-            if stop_on_contact && released && s.in_contact() {
+            // Contacts within the first few milliradians are the one the turn started from.
+            if stop_on_contact && turned.abs() > RELEASE_ANGLE_RAD && s.in_contact() {
                 return (MotionEnd::Contact, turned.abs());
             }
             if a - turned > BLOCK_ANGLE_RAD {
@@ -147,8 +160,13 @@ impl Probe for Rig {
             self.linear(dir, speed, max_distance_m, EndGoal::Angle(angle), |s, _| {
                 s.in_contact().then_some(MotionEnd::Contact)
             });
-        // Stop the set point where the joint is: the tip rests on what it touched.
-        self.hold(0.01);
+        if end == MotionEnd::Contact {
+            // Stop the set point just past where the joint is, so the tip rests on what it
+            // touched with the preload force.
+            self.preload(dir, angle, 0.02);
+        } else {
+            self.hold(0.01);
+        }
         self.outcome(end, travelled)
     }
 

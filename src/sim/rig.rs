@@ -6,7 +6,7 @@ use super::friction::StickSlipFriction;
 use super::instruments::{InstrumentState, Instruments, StepObservation};
 use super::layout::arm_layout;
 use super::scene::{Scene, p64};
-use crate::geometry::{Vec2, wrap_pi};
+use crate::geometry::{Segment, Vec2, point_in_polygon, segments_intersect, unit, wrap_pi};
 use crate::probe::{ArmGeometry, Face, Sensors, TactileContact};
 use crate::world::World;
 use rand::{RngExt, SeedableRng};
@@ -20,6 +20,16 @@ pub enum RigError {
     /// A configuration field breaks its rule.
     #[error("{0}")]
     Config(String),
+    /// A reset posture would put the probe inside the solid.
+    #[error("the probe posture from ({x:.3}, {y:.3}) m at {angle:.3} rad overlaps the solid")]
+    Overlap {
+        /// End-joint x, metres.
+        x: f64,
+        /// End-joint y, metres.
+        y: f64,
+        /// Probe angle, radians.
+        angle: f64,
+    },
     /// The arm cannot put the end joint where asked.
     #[error("the end joint cannot reach ({x:.3}, {y:.3}) m from the base")]
     Unreachable {
@@ -62,6 +72,7 @@ pub struct Rig {
     rng: ChaCha8Rng,
     cmd: Command,
     postures: Vec<(Vec2, Vec2)>,
+    solid: Vec<Vec2>,
 }
 
 impl Rig {
@@ -102,6 +113,7 @@ impl Rig {
             rng: ChaCha8Rng::seed_from_u64(cfg.noise_seed),
             cmd,
             postures: Vec::new(),
+            solid: world.solid().to_vec(),
         };
         rig.read_sensors();
         Ok(rig)
@@ -127,6 +139,19 @@ impl Rig {
     /// teleport a run may do).
     pub fn reset(&mut self, joint: Vec2, angle: f64) -> Result<(), RigError> {
         let q = Self::ik(&self.scene.arm, joint, angle)?;
+        let tip = joint + unit(angle) * self.scene.arm.probe_m;
+        let probe = Segment::new(joint, tip);
+        let n = self.solid.len();
+        let crosses = (0..n).any(|i| {
+            segments_intersect(probe, Segment::new(self.solid[i], self.solid[(i + 1) % n]))
+        });
+        if crosses || point_in_polygon(&self.solid, tip) {
+            return Err(RigError::Overlap {
+                x: joint.x,
+                y: joint.y,
+                angle,
+            });
+        }
         self.scene.teleport(q);
         self.cmd = Command {
             target: joint,

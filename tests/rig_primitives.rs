@@ -1,0 +1,204 @@
+//! The rig's motion primitives on real worlds: insert, swing, rotation freedom, trace, free moves;
+//! no tunnelling; bit-identical reruns.
+
+mod common;
+
+use pullsense::geometry::{point_in_polygon, v2};
+use pullsense::probe::{MotionEnd, Probe, TraceCommand, TraceControl, Turn};
+use pullsense::sim::{Rig, RigConfig};
+use rand::{RngExt, SeedableRng};
+use std::f64::consts::FRAC_PI_2;
+
+fn rig_over(name: &str) -> (pullsense::world::World, Rig) {
+    let w = common::hand_made(name);
+    let rig = Rig::new(&w, &RigConfig::default()).unwrap();
+    (w, rig)
+}
+
+#[test]
+fn insert_stops_at_the_first_touch_of_the_tip() {
+    let (w, mut rig) = rig_over("v-groove");
+    let (a, b) = w.lid_points(w.lids()[0]);
+    let above = rig.arm().probe_m + 0.02;
+    rig.reset((a + b) * 0.5 + v2(0.0, above), -FRAC_PI_2)
+        .unwrap();
+    let out = rig.insert(0.5);
+    assert_eq!(out.end, MotionEnd::Contact);
+    let tip = out.sensors.tip().expect("tip contact");
+    assert!(tip.normal_force_n > 0.0);
+    // The groove's bottom is at y = -0.08: the tip is there.
+    assert!(
+        (rig.tip_point().y + 0.08).abs() < 0.002,
+        "tip at {:?}",
+        rig.tip_point()
+    );
+}
+
+#[test]
+fn a_hundred_random_insertions_never_pass_through_a_surface() {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+    let files = common::world_files();
+    let mut done = 0;
+    let mut contacts = 0;
+    while done < 100 {
+        let w = common::load(&files[done % files.len()]);
+        let cfg = RigConfig::default();
+        let mut rig = Rig::new(&w, &cfg).unwrap();
+        let lid = w.lids()[rng.random_range(0..w.lids().len())];
+        let (a, b) = w.lid_points(lid);
+        let l = rig.arm().probe_m;
+        // Aim at a random point of the lid from a random pose above it.
+        let target = a + (b - a) * rng.random_range(0.05..0.95);
+        let up = FRAC_PI_2 + rng.random_range(-1.0..1.0);
+        let p = target + pullsense::geometry::unit(up) * (l + rng.random_range(0.01..0.4 * l));
+        let angle = up - std::f64::consts::PI;
+        if rig.reset(p, angle).is_err() {
+            continue; // out of reach, or the posture would start inside the solid
+        }
+        let out = rig.insert(3.0 * l);
+        let tip = rig.tip_point();
+        let axis_mid = rig.sensors().joint_pos + rig.sensors().probe_dir * (0.5 * l);
+        assert!(
+            !point_in_polygon(w.solid(), tip) || rig.instruments().max_penetration_m < 5e-4,
+            "{}: tip inside the solid",
+            w.name()
+        );
+        assert!(
+            !point_in_polygon(w.solid(), axis_mid),
+            "{}: probe through the solid",
+            w.name()
+        );
+        assert!(
+            rig.instruments().max_penetration_m < 5e-4,
+            "{}: penetration {}",
+            w.name(),
+            rig.instruments().max_penetration_m
+        );
+        if out.end == MotionEnd::Contact {
+            contacts += 1;
+        } else {
+            println!("{}: {:?} from {p:?} at {angle:.3}", w.name(), out.end);
+        }
+        done += 1;
+    }
+    assert!(contacts >= 90, "only {contacts} of 100 insertions touched");
+}
+
+#[test]
+fn rotation_freedom_tells_a_concave_point_from_a_slope() {
+    let (w, mut rig) = rig_over("v-groove");
+    let (a, b) = w.lid_points(w.lids()[0]);
+    let above = rig.arm().probe_m + 0.02;
+    rig.reset((a + b) * 0.5 + v2(0.0, above), -FRAC_PI_2)
+        .unwrap();
+    rig.insert(0.5);
+    let f = rig.rotation_freedom();
+    assert!(!f.ccw_free && !f.cw_free, "at the V's bottom: {f:?}");
+    // On the left slope, pointing straight down: turning the tip left (clockwise) digs into the
+    // slope; turning it right (counter-clockwise) lifts it off.
+    rig.reset(v2(-0.05, above), -FRAC_PI_2).unwrap();
+    rig.insert(0.5);
+    let f = rig.rotation_freedom();
+    assert!(f.ccw_free && !f.cw_free, "on the left slope: {f:?}");
+}
+
+#[test]
+fn swing_turns_about_a_fixed_joint_until_contact() {
+    let (_, mut rig) = rig_over("stepped-pit");
+    let above = rig.arm().probe_m + 0.02;
+    rig.reset(v2(0.0, above), -FRAC_PI_2).unwrap();
+    rig.insert(0.5);
+    let p = rig.sensors().joint_pos;
+    let out = rig.swing(Turn::Ccw, 1.2);
+    assert!(
+        matches!(out.end, MotionEnd::Contact | MotionEnd::Limit),
+        "{:?}",
+        out.end
+    );
+    assert!(out.travelled > 0.05);
+    assert!(
+        (rig.sensors().joint_pos - p).norm() < 2e-3,
+        "the joint drifted"
+    );
+    let back = rig.rotate_by(-0.5 * out.travelled);
+    assert_eq!(back.end, MotionEnd::Limit);
+}
+
+#[test]
+fn trace_pulls_along_a_floor_and_obeys_the_stop_predicate() {
+    let (_, mut rig) = rig_over("shallow-dish");
+    let above = rig.arm().probe_m;
+    rig.reset(v2(0.0, above), -FRAC_PI_2 + 0.5).unwrap();
+    let ins = rig.insert(0.3);
+    assert!(rig.sensors().tip().is_some(), "{ins:?}");
+    let t = rig.sensors().probe_dir;
+    // Pull: move the joint away from the tip, torque pressing the tip down (clockwise here).
+    let dir = v2(-t.x.signum(), 0.0);
+    let x0 = rig.sensors().joint_pos.x;
+    let mut lost = 0;
+    let out = rig.trace(
+        TraceCommand {
+            direction: dir,
+            torque_sign: -1.0,
+            max_distance_m: 0.2,
+        },
+        &mut |s| {
+            if s.tip().is_none() {
+                lost += 1;
+            }
+            if (s.joint_pos.x - x0).abs() > 0.05 {
+                TraceControl::Stop
+            } else {
+                TraceControl::Continue
+            }
+        },
+    );
+    assert_eq!(out.end, MotionEnd::Stopped);
+    assert!(lost < 20, "tip lost contact for {lost} steps");
+    assert!(rig.instruments().pushing_slide_m < 1e-3);
+}
+
+#[test]
+fn move_free_reaches_its_goal_without_touching() {
+    let (_, mut rig) = rig_over("round-bowl");
+    let above = rig.arm().probe_m + 0.02;
+    rig.reset(v2(0.0, above), -FRAC_PI_2).unwrap();
+    rig.insert(0.3);
+    let goal = v2(0.1, above + 0.05);
+    let out = rig.move_free(0.03, goal, -FRAC_PI_2 - 0.3);
+    assert_eq!(out.end, MotionEnd::Limit, "{:?}", out.end);
+    assert!((rig.sensors().joint_pos - goal).norm() < 1e-3);
+}
+
+fn scripted_log() -> Vec<String> {
+    let (_, mut rig) = rig_over("fig17-pit");
+    let above = rig.arm().probe_m + 0.02;
+    rig.reset(v2(0.0, above), -FRAC_PI_2).unwrap();
+    let mut log = Vec::new();
+    log.push(serde_json::to_string(&rig.insert(0.4).sensors).unwrap());
+    log.push(serde_json::to_string(&rig.swing(Turn::Cw, 0.6).sensors).unwrap());
+    let f = rig.rotation_freedom();
+    log.push(format!("{f:?}"));
+    let out = rig.trace(
+        TraceCommand {
+            direction: v2(-1.0, 0.3).normalize(),
+            torque_sign: -1.0,
+            max_distance_m: 0.05,
+        },
+        &mut |s| {
+            log.push(serde_json::to_string(s).unwrap());
+            TraceControl::Continue
+        },
+    );
+    log.push(serde_json::to_string(&out.sensors).unwrap());
+    log.push(format!("{:?}", rig.instruments()));
+    log
+}
+
+#[test]
+fn the_rig_is_deterministic() {
+    let a = scripted_log();
+    let b = scripted_log();
+    assert!(a.len() > 100);
+    assert_eq!(a, b);
+}
