@@ -175,3 +175,36 @@ fn bad_config_is_refused_with_exit_2() {
     let ok = run(&["world", "survey", "--count", "3", "--threads", "1"]);
     assert_eq!(ok.status.code(), Some(0), "{}", text(&ok.stderr));
 }
+
+#[test]
+fn rig_demo_runs_every_primitive_and_draws_the_postures() {
+    let f = common::root().join("worlds/v-groove.toml");
+    let dir = std::env::temp_dir().join(format!("pullsense-demo-{}", std::process::id()));
+    let svg = dir.join("demo.svg");
+    let out = run(&[
+        "rig",
+        "demo",
+        f.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let stdout = text(&out.stdout);
+    for step in [
+        "insert",
+        "swing",
+        "rotate back half",
+        "trace (pull)",
+        "move free",
+        "pushing slide",
+    ] {
+        assert!(stdout.contains(step), "missing {step} in\n{stdout}");
+    }
+    assert!(
+        stdout.contains("Contact"),
+        "the insertion touched nothing:\n{stdout}"
+    );
+    let s = std::fs::read_to_string(&svg).unwrap();
+    assert!(s.contains("probe postures") && s.matches("<polyline").count() > 6);
+    let _ = std::fs::remove_dir_all(dir);
+}

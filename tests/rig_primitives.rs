@@ -202,3 +202,28 @@ fn the_rig_is_deterministic() {
     assert!(a.len() > 100);
     assert_eq!(a, b);
 }
+
+#[test]
+fn the_automatic_layout_reaches_above_every_lid_of_every_world() {
+    for f in common::world_files() {
+        let w = common::load(&f);
+        let mut rig = Rig::new(&w, &RigConfig::default()).unwrap();
+        let l = rig.arm().probe_m;
+        for &lid in w.lids() {
+            let (a, b) = w.lid_points(lid);
+            for (u, h) in [
+                (0.0, 0.02),
+                (1.0, 0.02),
+                (0.5, 0.02),
+                (0.0, 1.2 * l),
+                (1.0, 1.2 * l),
+                (0.5, 1.5 * l),
+            ] {
+                let p = a + (b - a) * u + v2(0.0, h + 0.001);
+                // Straight up keeps the probe out of the solid; reachability is what is tested.
+                rig.reset(p, FRAC_PI_2)
+                    .unwrap_or_else(|e| panic!("{}: {e}", w.name()));
+            }
+        }
+    }
+}

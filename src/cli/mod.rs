@@ -4,6 +4,7 @@
 //! impossible parameter). Errors print as one line on stderr.
 
 mod io;
+mod rig_cmd;
 mod world_cmd;
 
 use clap::{Parser, Subcommand};
@@ -27,6 +28,9 @@ enum Command {
     /// Check, generate, inspect and draw worlds.
     #[command(subcommand)]
     World(world_cmd::WorldCommand),
+    /// Look at the physics rig on a world.
+    #[command(subcommand)]
+    Rig(rig_cmd::RigCommand),
     /// Print the embedded default configuration.
     Config,
 }
@@ -61,6 +65,7 @@ fn run(cli: Cli) -> anyhow::Result<i32> {
     let config = io::load_config(cli.config.as_deref())?;
     match cli.command {
         Command::World(cmd) => world_cmd::run(cmd, &config),
+        Command::Rig(cmd) => rig_cmd::run(cmd, &config),
         Command::Config => {
             print!("{}", pullsense::config::DEFAULT_CONFIG_TOML);
             Ok(0)

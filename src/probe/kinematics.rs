@@ -3,6 +3,24 @@
 use crate::geometry::{Vec2, unit};
 use serde::{Deserialize, Serialize};
 
+/// Forward kinematics at one configuration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Kinematics {
+    /// End-joint position, metres.
+    pub joint: Vec2,
+    /// Columns of the end joint's Jacobian with respect to the shoulder and elbow angles.
+    pub jacobian: [Vec2; 2],
+    /// Probe direction (unit).
+    pub probe_dir: Vec2,
+}
+
+impl Kinematics {
+    /// End-joint velocity for joint speeds `qd`.
+    pub fn joint_velocity(&self, qd: [f64; 3]) -> Vec2 {
+        self.jacobian[0] * qd[0] + self.jacobian[1] * qd[1]
+    }
+}
+
 /// A planar arm: base, two links and the probe (the last link), all revolute.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ArmGeometry {
@@ -44,6 +62,22 @@ impl ArmGeometry {
         let c2 = perp(a[1]) * self.link2_m;
         [perp(a[0]) * self.link1_m + c2, c2]
     }
+    /// End-joint position, Jacobian columns and probe direction in one evaluation (one sine and
+    /// cosine per link).
+    pub fn kinematics(&self, q: [f64; 3]) -> Kinematics {
+        let a = self.link_angles(q);
+        let (s0, c0) = a[0].sin_cos();
+        let (s1, c1) = a[1].sin_cos();
+        let (s2, c2) = a[2].sin_cos();
+        let j2 = Vec2::new(-s1, c1) * self.link2_m;
+        let j1 = Vec2::new(-s0, c0) * self.link1_m + j2;
+        Kinematics {
+            joint: self.base + Vec2::new(c0, s0) * self.link1_m + Vec2::new(c1, s1) * self.link2_m,
+            jacobian: [j1, j2],
+            probe_dir: Vec2::new(c2, s2),
+        }
+    }
+
     /// Probe direction (unit).
     pub fn probe_dir(&self, q: [f64; 3]) -> Vec2 {
         unit(self.link_angles(q)[2])
@@ -83,6 +117,10 @@ mod tests {
             let q = arm.inverse(p, sign).unwrap();
             let back = arm.joint([q[0], q[1], 0.3]);
             assert!((back - p).norm() < 1e-12);
+            let k = arm.kinematics([q[0], q[1], 0.3]);
+            assert!((k.joint - back).norm() < 1e-12);
+            assert!((k.probe_dir - arm.probe_dir([q[0], q[1], 0.3])).norm() < 1e-12);
+            assert_eq!(k.jacobian, arm.jacobian([q[0], q[1], 0.3]));
         }
         assert!(arm.inverse(v2(5.0, 0.0), 1.0).is_none());
     }

@@ -9,7 +9,7 @@
 mod kinematics;
 mod sensors;
 
-pub use kinematics::ArmGeometry;
+pub use kinematics::{ArmGeometry, Kinematics};
 pub use sensors::{Face, Sensors, TactileContact};
 
 use crate::geometry::Vec2;

@@ -2,8 +2,10 @@
 //!
 //! Rendering returns SVG text; the CLI writes it to a file.
 
+mod arm_view;
 mod svg;
 mod world_view;
 
+pub use arm_view::render_arm;
 pub use svg::{Style, SvgCanvas};
 pub use world_view::{WorldPalette, draw_world, legend, render_world};

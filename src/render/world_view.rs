@@ -5,6 +5,9 @@ use crate::geometry::{Vec2, v2};
 use crate::oracle::Touchability;
 use crate::world::World;
 
+/// Never-touchable stretches shorter than this are not drawn, metres.
+pub const MIN_DRAWN_M: f64 = 5e-4;
+
 /// Colours of the world picture (shared by the planner's pictures).
 #[derive(Debug, Clone, Copy)]
 pub struct WorldPalette;
@@ -24,9 +27,11 @@ impl WorldPalette {
 
 /// Draw the world (and its touchability, if given) on a fresh canvas sized to it. Returns the
 /// canvas (for more drawing) and the pixel row below the picture where a legend may start.
+/// `extra` points (an arm, say) are kept inside the picture too.
 pub fn draw_world(
     world: &World,
     touch: Option<&Touchability>,
+    extra: &[Vec2],
     width_px: f64,
     footer_px: f64,
 ) -> (SvgCanvas, f64) {
@@ -35,7 +40,7 @@ pub fn draw_world(
         v2(f64::INFINITY, f64::INFINITY),
         v2(f64::NEG_INFINITY, f64::NEG_INFINITY),
     );
-    for p in pts {
+    for p in pts.iter().chain(extra) {
         min = min.inf(p);
         max = max.sup(p);
     }
@@ -63,7 +68,13 @@ pub fn draw_world(
             &Style::stroke(WorldPalette::TOUCHABLE, 3.0),
         );
         if let Some(t) = touch.and_then(|t| t.lids.get(k)) {
-            for iv in &t.untouchable {
+            // Stretches under half a millimetre (a round probe's corner gaps) would only
+            // speckle the contour.
+            for iv in t
+                .untouchable
+                .iter()
+                .filter(|iv| iv[1] - iv[0] >= MIN_DRAWN_M)
+            {
                 cv.polyline(
                     contour.slice(iv[0], iv[1]).points(),
                     &Style::stroke(WorldPalette::UNTOUCHABLE, 4.0),
@@ -102,14 +113,14 @@ pub fn legend(cv: &mut SvgCanvas, y: f64, rows: &[(&str, bool, &str)]) {
         }
         cv.line_px((x, y), (x + 24.0, y), &st);
         cv.text_px(x + 30.0, y + 4.0, 12.0, "start", "#222", label);
-        x += 40.0 + 7.0 * label.len() as f64;
+        x += 44.0 + 7.2 * label.len() as f64;
     }
 }
 
 /// The world picture as SVG: solid filled, lids dashed, touchable contour green, never-touchable
 /// red, `A0`/`B0` labelled, a scale bar, a legend and the oracle's figures.
 pub fn render_world(world: &World, touch: &Touchability) -> String {
-    let (mut cv, y) = draw_world(world, Some(touch), 900.0, 90.0);
+    let (mut cv, y) = draw_world(world, Some(touch), &[], 900.0, 90.0);
     cv.scale_bar(y + 10.0);
     legend(
         &mut cv,
@@ -117,7 +128,11 @@ pub fn render_world(world: &World, touch: &Touchability) -> String {
         &[
             (WorldPalette::KNOWN, false, "known surface"),
             (WorldPalette::TOUCHABLE, false, "touchable"),
-            (WorldPalette::UNTOUCHABLE, false, "never touchable"),
+            (
+                WorldPalette::UNTOUCHABLE,
+                false,
+                "never touchable (>= 0.5 mm)",
+            ),
             (WorldPalette::LID, true, "lid A0B0"),
         ],
     );

@@ -3,6 +3,7 @@
 
 mod config;
 mod controller;
+mod demo;
 mod friction;
 mod friction_lab;
 mod instruments;
@@ -13,6 +14,7 @@ mod scene;
 
 pub use config::{Drive, Gains, RigConfig};
 pub use controller::{Command, Controller, EndGoal};
+pub use demo::{DemoReport, run_demo};
 pub use friction::StickSlipFriction;
 pub use friction_lab::{FrictionLab, LabDrive, LabSample};
 pub use instruments::Instruments;

@@ -71,7 +71,8 @@ pub struct Rig {
     inst: InstrumentState,
     rng: ChaCha8Rng,
     cmd: Command,
-    postures: Vec<(Vec2, Vec2)>,
+    torques: [f64; 3],
+    postures: Vec<[f64; 3]>,
     solid: Vec<Vec2>,
 }
 
@@ -112,6 +113,7 @@ impl Rig {
             inst: InstrumentState::default(),
             rng: ChaCha8Rng::seed_from_u64(cfg.noise_seed),
             cmd,
+            torques: [0.0; 3],
             postures: Vec::new(),
             solid: world.solid().to_vec(),
         };
@@ -162,6 +164,11 @@ impl Rig {
         Ok(())
     }
 
+    /// The rapier scene, for stepping it bare (benchmarks).
+    pub fn into_scene(self) -> Scene {
+        self.scene
+    }
+
     /// The configuration it runs with.
     pub fn config(&self) -> &RigConfig {
         &self.cfg
@@ -187,22 +194,23 @@ impl Rig {
         self.inst.counts
     }
 
+    /// The joint torques applied at the last step, N·m.
+    pub fn torques(&self) -> [f64; 3] {
+        self.torques
+    }
+
     /// The last command.
     pub fn command(&self) -> Command {
         self.cmd
     }
 
-    /// Postures recorded at the end of each primitive: `(end joint, tip)`.
-    pub fn postures(&self) -> &[(Vec2, Vec2)] {
+    /// Joint angles recorded at the end of each primitive.
+    pub fn postures(&self) -> &[[f64; 3]] {
         &self.postures
     }
 
     pub(crate) fn record_posture(&mut self) {
-        let s = &self.sensors;
-        self.postures.push((
-            s.joint_pos,
-            s.joint_pos + s.probe_dir * self.scene.arm.probe_m,
-        ));
+        self.postures.push(self.sensors.joint_angles);
     }
 
     /// The probe's world-frame tip point (axis end plus radius).
@@ -210,19 +218,23 @@ impl Rig {
         self.sensors.joint_pos + self.sensors.probe_dir * self.scene.arm.probe_m
     }
 
-    /// Joint angles and speeds, the probe's absolute angle and angular speed, from the bodies.
-    fn joint_state(&self) -> ([f64; 3], [f64; 3], f64, f64) {
+    /// Joint angles and speeds from the bodies (the joint position sensors).
+    fn joint_state(&self) -> ([f64; 3], [f64; 3]) {
         let (ang, w) = self.scene.link_state();
         let q = [ang[0], wrap_pi(ang[1] - ang[0]), wrap_pi(ang[2] - ang[1])];
         let qd = [w[0], w[1] - w[0], w[2] - w[1]];
-        (q, qd, ang[2], w[2])
+        (q, qd)
     }
 
     /// One physics step under `cmd`: torques from the controller, the step, then the sensors.
     pub fn step(&mut self, cmd: Command) -> &Sensors {
         self.cmd = cmd;
-        let (q, qd, pa, pw) = self.joint_state();
+        // The sensors were read at the end of the last step: they are the current state.
+        let (q, qd) = (self.sensors.joint_angles, self.sensors.joint_speeds);
+        let pa = q[0] + q[1] + q[2];
+        let pw = qd[0] + qd[1] + qd[2];
         let tau = self.ctrl.torques(&self.scene.arm, &cmd, q, qd, pa, pw);
+        self.torques = tau;
         self.scene.apply_joint_torques(tau);
         self.scene.physics.step_with_events(&self.hooks, &());
         self.read_sensors();
@@ -261,17 +273,18 @@ impl Rig {
     }
 
     fn read_sensors(&mut self) {
-        let (q, qd, _, _) = self.joint_state();
+        let (q, qd) = self.joint_state();
         let arm = self.scene.arm;
-        let joint_pos = arm.joint(q);
-        let probe_dir = arm.probe_dir(q);
+        let kin = arm.kinematics(q);
+        let (joint_pos, probe_dir) = (kin.joint, kin.probe_dir);
         let dt = self.cfg.dt_s;
         let physics = &self.scene.physics;
         let probe_body = &physics.bodies[self.scene.bodies[3]];
         let pose = *probe_body.position();
         let r = arm.probe_radius_m.max(1e-4);
         let axis_end = (arm.probe_m - r).max(r);
-        let mut contacts = Vec::new();
+        let mut contacts = std::mem::take(&mut self.contacts);
+        contacts.clear();
         let mut torque = 0.0;
         if let Some(pair) = physics
             .narrow_phase
@@ -324,7 +337,8 @@ impl Rig {
         }
         let threshold = self.cfg.contact_threshold_n;
         let spacing = self.cfg.taxel_spacing_m;
-        let mut tactile = Vec::new();
+        let mut tactile = std::mem::take(&mut self.sensors.contacts);
+        tactile.clear();
         for c in &contacts {
             let force = c.normal_force_n + self.gauss(self.cfg.force_noise_n);
             if force < threshold {
@@ -350,7 +364,7 @@ impl Rig {
             end_torque_nm: torque + torque_noise,
             contacts: tactile,
             joint_pos,
-            joint_vel: arm.joint_velocity(q, qd),
+            joint_vel: kin.joint_velocity(qd),
             probe_dir,
         };
     }

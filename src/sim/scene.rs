@@ -46,6 +46,7 @@ impl Scene {
         let soft = SpringCoefficients::new(cfg.contact_hz as f32, cfg.contact_damping_ratio as f32);
         ip.contact_softness = soft;
         ip.static_contact_softness = soft;
+        ip.normalized_prediction_distance = 0.005;
 
         // The solid as a closed loop, counter-clockwise so that its interior is solid.
         let mut loop_pts: Vec<Vector> = world.solid().iter().rev().map(|&p| v(p)).collect();
@@ -64,7 +65,7 @@ impl Scene {
                 PROBE_GROUP,
                 InteractionTestMode::And,
             ))
-            .friction(cfg.mu_s as f32),
+            .friction(cfg.mu_k as f32),
             Some(ground_body),
         );
 
@@ -111,7 +112,7 @@ impl Scene {
                 r as f32,
             )
             .mass(cfg.probe_mass_kg as f32)
-            .friction(cfg.mu_s as f32)
+            .friction(cfg.mu_k as f32)
             .collision_groups(InteractionGroups::new(
                 PROBE_GROUP,
                 GROUND_GROUP,
@@ -175,7 +176,7 @@ impl Scene {
         for (&h, &t) in self.bodies.iter().zip(&total).skip(1) {
             let rb = &mut self.physics.bodies[h];
             rb.reset_torques(false);
-            rb.add_torque(t as f32, true);
+            rb.add_torque(t as f32, false);
         }
     }
 }
