@@ -4,7 +4,7 @@
 //! on a floor. Both report time per episode and steps per second.
 
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
-use pullsense::geometry::{Vec2, v2};
+use pullsense::geometry::v2;
 use pullsense::probe::Probe;
 use pullsense::sim::{Command, EndGoal, Rig, RigConfig};
 use pullsense::world::World;
