@@ -227,3 +227,36 @@ fn the_automatic_layout_reaches_above_every_lid_of_every_world() {
         }
     }
 }
+
+#[test]
+fn sensor_noise_and_taxels_are_seeded_and_off_by_default() {
+    let run = |cfg: &RigConfig| {
+        let w = common::hand_made("v-groove");
+        let mut rig = Rig::new(&w, cfg).unwrap();
+        let l = rig.arm().probe_m;
+        rig.reset(v2(0.0, l + 0.02), -FRAC_PI_2).unwrap();
+        rig.insert(0.5).sensors
+    };
+    let clean = run(&RigConfig::default());
+    let noisy_cfg = RigConfig {
+        force_noise_n: 0.05,
+        torque_noise_nm: 0.01,
+        taxel_spacing_m: 0.005,
+        noise_seed: 3,
+        ..RigConfig::default()
+    };
+    let noisy = run(&noisy_cfg);
+    assert_eq!(noisy, run(&noisy_cfg), "same seed, same noise");
+    assert_ne!(noisy.end_torque_nm, clean.end_torque_nm);
+    let tip = noisy.tip().expect("tip");
+    assert!(
+        ((tip.s_m / 0.005).round() * 0.005 - tip.s_m).abs() < 1e-9,
+        "taxel not quantised: {}",
+        tip.s_m
+    );
+    let other = run(&RigConfig {
+        noise_seed: 4,
+        ..noisy_cfg
+    });
+    assert_ne!(noisy.end_torque_nm, other.end_torque_nm);
+}

@@ -130,7 +130,12 @@ fn std(v: &[f64]) -> f64 {
 fn pulling_is_steady_and_presses_with_the_quasi_static_force() {
     let cfg = config(0.8, 0.8);
     for phi in [30.0, 53.0] {
-        let (d, _) = drag(&cfg, phi, true, 0.1, 0.15);
+        let (d, rig) = drag(&cfg, phi, true, 0.1, 0.15);
+        assert_eq!(rig.instruments().jam_events, 0);
+        assert!(
+            rig.instruments().pushing_slide_m < 1e-4,
+            "pulling counted as pushing"
+        );
         let p = f64::to_radians(phi);
         let expect = (cfg.tau0_nm / L) / (p.sin() + 0.8 * p.cos());
         let n = mean(&d.normal);
@@ -152,7 +157,11 @@ fn pulling_is_steady_and_presses_with_the_quasi_static_force() {
 #[test]
 fn pushing_jams_inside_the_friction_cone_and_slides_outside_it() {
     let cfg = config(0.8, 0.8);
-    let (d30, _) = drag(&cfg, 30.0, false, 0.1, 0.1);
+    let (d30, rig30) = drag(&cfg, 30.0, false, 0.1, 0.1);
+    assert!(
+        rig30.instruments().jam_events >= 1,
+        "the jammed push was not counted as a jam"
+    );
     let (d53, _) = drag(&cfg, 53.0, false, 0.1, 0.1);
     let (d0, _) = drag(&config(0.0, 0.0), 30.0, false, 0.1, 0.1);
     println!(

@@ -66,11 +66,13 @@ pub fn run(cmd: RigCommand, config: &Config) -> anyhow::Result<i32> {
                 i.max_penetration_m * 1e3
             );
             println!(
-                "  sim time {:.2} s in {} steps, wall {:.2} s ({:.0}× real time)",
+                "  sim time {:.2} s in {} steps; wall {:.2} s in all, {:.3} s stepping ({:.0}× real time, {:.1} µs/step)",
                 i.sim_time_s,
                 i.steps,
                 wall,
-                i.sim_time_s / wall
+                report.motion_wall_s,
+                i.sim_time_s / report.motion_wall_s,
+                1e6 * report.motion_wall_s / i.steps as f64
             );
             if let Some(path) = svg {
                 let touch =

@@ -18,6 +18,8 @@ pub struct DemoReport {
     pub instruments: Instruments,
     /// The rig it ran on.
     pub arm: crate::probe::ArmGeometry,
+    /// Wall time of the motions alone (rig construction excluded), seconds.
+    pub motion_wall_s: f64,
 }
 
 /// Insert into the first lid from above its middle, check rotation freedom, swing the free way,
@@ -29,6 +31,7 @@ pub fn run_demo(world: &World, cfg: &RigConfig) -> Result<DemoReport, RigError> 
     let l = rig.arm().probe_m;
     let start = (a + b) * 0.5 + Vec2::new(0.0, l + 0.02);
     rig.reset(start, -std::f64::consts::FRAC_PI_2)?;
+    let t0 = std::time::Instant::now();
     let mut steps = Vec::new();
     steps.push(("insert".to_string(), rig.insert(2.0 * l)));
     let free = rig.rotation_freedom();
@@ -59,7 +62,8 @@ pub fn run_demo(world: &World, cfg: &RigConfig) -> Result<DemoReport, RigError> 
                 }
                 None => lost += 1,
             }
-            if lost > 20 {
+            // Stop when the tip is lost, or when the motion would turn into pushing (v·t > 0).
+            if lost > 20 || dir.dot(&s.probe_dir) > 0.0 {
                 TraceControl::Stop
             } else {
                 TraceControl::Continue
@@ -77,5 +81,6 @@ pub fn run_demo(world: &World, cfg: &RigConfig) -> Result<DemoReport, RigError> 
         traced,
         instruments: rig.instruments(),
         arm: *rig.arm(),
+        motion_wall_s: t0.elapsed().as_secs_f64(),
     })
 }

@@ -9,8 +9,9 @@ use serde::{Deserialize, Serialize};
 /// - `pushing_slide_m`: distance the tip contact point moved between consecutive steps that both
 ///   had a tip contact, summed over steps in which the end joint's velocity had a component of more
 ///   than 1 mm/s along the probe axis (towards the tip): sliding while pushing.
-/// - `jam_events`: episodes in which the end-joint set point moved but the end joint advanced along
-///   it at less than 20% of the commanded speed, in contact, for longer than `jam_time_s`.
+/// - `jam_events`: episodes in which the end-joint set point moved, the probe was in contact, and
+///   for longer than `jam_time_s` either the end joint advanced along the set-point velocity at
+///   less than 20% of its speed or the tip it dragged slid at less than 20% of it (stuck).
 /// - `stick_slip_events`: within one steady motion (constant set-point velocity, tip in contact),
 ///   each time the tip's tangential speed, having exceeded the slip threshold, fell below it and
 ///   then rose above it again.
@@ -82,13 +83,15 @@ impl InstrumentState {
         self.prev_cmd_vel = Some(o.cmd_vel);
         if speed > 0.0 && o.in_contact {
             let progress = o.joint_vel.dot(&(o.cmd_vel / speed));
-            if progress < 0.2 * speed {
+            // Blocked: the end joint does not advance, or it does but the tip it drags is stuck.
+            let tip_stuck = o.tip_point.is_some() && o.tip_tangential_speed < 0.2 * speed;
+            if progress < 0.2 * speed || tip_stuck {
                 self.blocked_s += o.dt;
                 if self.blocked_s > o.jam_time_s && !self.jam_counted {
                     c.jam_events += 1;
                     self.jam_counted = true;
                 }
-            } else if progress > 0.5 * speed {
+            } else if progress > 0.5 * speed && !tip_stuck {
                 self.blocked_s = 0.0;
                 self.jam_counted = false;
             }

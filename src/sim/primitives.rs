@@ -11,6 +11,8 @@ use crate::probe::{
 
 /// Force at which a lagging set point counts as blocked, N.
 const BLOCK_FORCE_N: f64 = 20.0;
+/// Time the end joint gets to reach a set point that has stopped, seconds.
+const SETTLE_S: f64 = 0.5;
 /// Turn after which a swing's contacts count as new, radians.
 const RELEASE_ANGLE_RAD: f64 = 0.02;
 /// Angle error at which a swing counts as blocked, radians.
@@ -82,9 +84,13 @@ impl Rig {
         let timeout = self.steps_for(self.config().primitive_timeout_s);
         let lag_max = self.block_lag_m();
         let mut d = 0.0;
+        let mut arrived_s = 0.0;
         for _ in 0..timeout {
             d = (d + speed * dt).min(max_d);
             let moving = d < max_d;
+            if !moving {
+                arrived_s += dt;
+            }
             let target = p0 + dir * d;
             let vel = if moving { dir * speed } else { Vec2::zeros() };
             self.step(Command {
@@ -102,6 +108,10 @@ impl Rig {
             }
             if !moving && (target - s.joint_pos).norm() < 5e-4 {
                 return (MotionEnd::Limit, travelled);
+            }
+            if arrived_s > SETTLE_S {
+                // The set point arrived long ago and the joint is still short of it.
+                return (MotionEnd::Blocked, travelled);
             }
         }
         let travelled = (self.sensors().joint_pos - p0).dot(&dir);
