@@ -57,6 +57,31 @@ fn main() {
             drag(&mut rig, STEPS);
             println!("{:?}", rig.sensors().joint_pos);
         }
+        "time" => {
+            // Interleaved wall-clock timing: the minimum of 15 rounds of each, per step.
+            let (mut best_bare, mut best_rig) = (f64::INFINITY, f64::INFINITY);
+            for _ in 0..15 {
+                let mut scene = pressed_rig().into_scene();
+                let t0 = std::time::Instant::now();
+                for tau in &torques {
+                    scene.apply_joint_torques(*tau);
+                    scene.physics.step();
+                }
+                best_bare = best_bare.min(t0.elapsed().as_secs_f64());
+                let mut rig = pressed_rig();
+                let t0 = std::time::Instant::now();
+                drag(&mut rig, STEPS);
+                best_rig = best_rig.min(t0.elapsed().as_secs_f64());
+            }
+            let per = |t: f64| 1e6 * t / STEPS as f64;
+            println!(
+                "bare {:.2} µs/step, rig {:.2} µs/step, ratio {:.3}, rig {:.0}x real time",
+                per(best_bare),
+                per(best_rig),
+                best_rig / best_bare,
+                0.001 * STEPS as f64 / best_rig
+            );
+        }
         _ => {}
     }
 }
