@@ -7,6 +7,7 @@
 
 pub mod config;
 pub mod geometry;
+pub mod ideal;
 pub mod oracle;
 pub mod probe;
 pub mod render;
