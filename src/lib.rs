@@ -9,6 +9,7 @@ pub mod config;
 pub mod geometry;
 pub mod ideal;
 pub mod oracle;
+pub mod planner;
 pub mod probe;
 pub mod render;
 pub mod sim;

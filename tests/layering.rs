@@ -60,6 +60,25 @@ fn the_probe_interface_sees_only_geometry() {
 }
 
 #[test]
+fn the_planner_sees_only_the_probe_interface() {
+    for (file, text) in sources(&common::root().join("src/planner")) {
+        for l in code(&text) {
+            for banned in [
+                "crate::world",
+                "crate::oracle",
+                "crate::sim",
+                "crate::ideal",
+                "crate::config",
+                "rapier2d",
+                "World",
+            ] {
+                assert!(!l.contains(banned), "{file} names {banned}: {l}");
+            }
+        }
+    }
+}
+
+#[test]
 fn only_the_cli_touches_files() {
     for (file, text) in sources(&common::root().join("src")) {
         if file.contains("/src/cli/") {

@@ -1,0 +1,16 @@
+//! The pulling-motion planner of Kaneko & Tsuji, on the sensor-only [`Probe`](crate::probe::Probe)
+//! interface.
+//!
+//! This module depends on [`crate::geometry`] and [`crate::probe`] only: it never sees a world,
+//! the oracle or the simulation (`tests/layering.rs` checks the imports). So far it holds the
+//! paper's pure pieces, each a direct reading of a definition or theorem:
+//! - [`area`]: unknown-area records `(A, B, posture1, posture2)`, the orientation rule (`V`), the
+//!   registration rule of 4.3.3 and the `W2` closure;
+//! - [`regions`]: `G` (quadrangle, two triangles, single posture), `V`, the wedge `T`, the initial
+//!   pass of Theorem 1 and the swing limits of Theorems 2–3;
+//! - [`tracing`]: the final state `(Y1, Y2)` of Definition 5 and the choice of `v ∈ K` and of the
+//!   torque sign of Theorem 4.
+
+pub mod area;
+pub mod regions;
+pub mod tracing;
