@@ -6,6 +6,7 @@
 #![warn(missing_docs)]
 
 pub mod config;
+pub mod eval;
 pub mod geometry;
 pub mod ideal;
 pub mod oracle;

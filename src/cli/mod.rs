@@ -5,6 +5,7 @@
 
 mod io;
 mod rig_cmd;
+mod run_cmd;
 mod world_cmd;
 
 use clap::{Parser, Subcommand};
@@ -28,6 +29,8 @@ enum Command {
     /// Check, generate, inspect and draw worlds.
     #[command(subcommand)]
     World(world_cmd::WorldCommand),
+    /// Explore one world with the pulling-motion planner and score it against the oracle.
+    Run(run_cmd::RunArgs),
     /// Look at the physics rig on a world.
     #[command(subcommand)]
     Rig(rig_cmd::RigCommand),
@@ -66,6 +69,7 @@ fn run(cli: Cli) -> anyhow::Result<i32> {
     match cli.command {
         Command::World(cmd) => world_cmd::run(cmd, &config),
         Command::Rig(cmd) => rig_cmd::run(cmd, &config),
+        Command::Run(args) => run_cmd::run(args, &config),
         Command::Config => {
             print!("{}", pullsense::config::DEFAULT_CONFIG_TOML);
             Ok(0)

@@ -8,6 +8,7 @@ mod probe;
 pub use probe::ProbeConfig;
 
 use crate::oracle::OracleConfig;
+use crate::planner::explore::PlannerConfig;
 use crate::sim::RigConfig;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -21,6 +22,8 @@ pub const DEFAULT_CONFIG_TOML: &str = include_str!("default.toml");
 pub struct Config {
     /// The physics rig, including the probe's shape.
     pub rig: RigConfig,
+    /// The planner's parameters.
+    pub planner: PlannerConfig,
     /// The touchability oracle's resolution.
     pub oracle: OracleConfig,
 }

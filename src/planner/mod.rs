@@ -12,5 +12,6 @@
 //!   torque sign of Theorem 4.
 
 pub mod area;
+pub mod explore;
 pub mod regions;
 pub mod tracing;

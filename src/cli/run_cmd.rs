@@ -1,0 +1,122 @@
+//! `pullsense run`: explore one world and report.
+
+use super::io::{bad, load_world, write_text};
+use clap::Args;
+use pullsense::config::Config;
+use pullsense::eval::{Backend, RunSettings, run_world};
+use pullsense::render::render_exploration;
+use std::path::PathBuf;
+
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// World file.
+    file: PathBuf,
+    /// Probe backend: ideal (exact geometry) or physics (the rapier rig).
+    #[arg(long, default_value = "physics")]
+    backend: Backend,
+    /// Static friction (overrides the config).
+    #[arg(long)]
+    mu_s: Option<f64>,
+    /// Kinetic friction (overrides the config).
+    #[arg(long)]
+    mu_k: Option<f64>,
+    /// Reference torque tau0, N·m (overrides the config).
+    #[arg(long)]
+    tau0: Option<f64>,
+    /// Write the run record as JSON.
+    #[arg(long)]
+    json: Option<PathBuf>,
+    /// Draw the exploration as SVG.
+    #[arg(long)]
+    svg: Option<PathBuf>,
+    /// Seed of the sensor noise.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+}
+
+pub fn run(args: RunArgs, config: &Config) -> anyhow::Result<i32> {
+    let mut config = config.clone();
+    if let Some(v) = args.mu_s {
+        config.rig.mu_s = v;
+        if args.mu_k.is_none() {
+            config.rig.mu_k = config.rig.mu_k.min(v);
+        }
+    }
+    if let Some(v) = args.mu_k {
+        config.rig.mu_k = v;
+    }
+    if let Some(v) = args.tau0 {
+        config.rig.tau0_nm = v;
+    }
+    config.validate().map_err(|e| {
+        bad(format!(
+            "command line: {}",
+            e.replace("rig.mu_s", "--mu-s")
+                .replace("rig.mu_k", "--mu-k")
+                .replace("rig.tau0_nm", "--tau0")
+        ))
+    })?;
+    let world = load_world(&args.file)?;
+    let settings = RunSettings {
+        backend: args.backend,
+        config: config.clone(),
+        seed: args.seed,
+    };
+    let out = run_world(&world, &settings);
+    let r = &out.record;
+    println!(
+        "{} [{}]: {} — coverage {:.3} of {:.3} m touchable ({:.3} m contour); shape error max {:.2} mm, mean {:.2} mm",
+        r.world,
+        r.backend,
+        r.status,
+        r.coverage,
+        r.touchable_length_m,
+        r.contour_length_m,
+        r.shape_error_max_m * 1e3,
+        r.shape_error_mean_m * 1e3
+    );
+    if let Some(e) = &r.error {
+        println!("  error: {e}");
+    }
+    println!(
+        "  W1 {:.3} m, W2 {:.3} m, W3 {:.3} m (false {:.3} m), unknown left {:.3} m",
+        r.w1_length_m, r.w2_length_m, r.w3_length_m, r.false_w3_m, r.unknown_left_m
+    );
+    println!(
+        "  {} insertions, {} swings, {} traces, {} escapes, {} areas; pushing slide {:.2} mm, {} jams, {} stick-slip",
+        r.insertions,
+        r.swings,
+        r.traces,
+        r.escapes,
+        r.areas_registered,
+        r.pushing_slide_m * 1e3,
+        r.jam_events,
+        r.stick_slip_events
+    );
+    if let Some(exp) = &out.exploration {
+        let c = exp.counters;
+        println!(
+            "  cases: 1:{} 2-1:{} 2-2:{} 2-3:{} 3:{} 4:{}; W2 closures {}, W3 verdicts {}",
+            c.case1,
+            c.case2_1,
+            c.case2_2,
+            c.case2_3,
+            c.case3,
+            c.case4,
+            c.w2_closures,
+            c.w3_verdicts
+        );
+    }
+    println!(
+        "  sim time {:.1} s, {} steps, wall {:.2} s",
+        r.sim_time_s, r.steps, r.wall_time_s
+    );
+    if let Some(path) = &args.json {
+        write_text(path, &format!("{}\n", serde_json::to_string(r)?))?;
+    }
+    if let (Some(path), Some(exp), Some(touch)) = (&args.svg, &out.exploration, &out.touch) {
+        write_text(path, &render_exploration(&world, touch, exp, r))?;
+        println!("  wrote {}", path.display());
+    }
+    Ok(if r.status == "error" { 1 } else { 0 })
+}

@@ -1,0 +1,122 @@
+//! The scores of one exploration against the oracle.
+
+use crate::geometry::{Polyline, Segment, Vec2};
+use crate::oracle::Touchability;
+use crate::planner::explore::Exploration;
+use crate::world::World;
+
+/// What the planner's output is worth, by the definitions in the README.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Metrics {
+    /// Unknown contour length, metres.
+    pub contour_length_m: f64,
+    /// Touchable part of it (oracle, same probe), metres.
+    pub touchable_length_m: f64,
+    /// Length of the detected contour (`W1` polylines plus `W2` segments), metres.
+    pub detected_length_m: f64,
+    /// Touchable length within `max(eps, 1 mm)` of the detected contour ÷ touchable length.
+    pub coverage: f64,
+    /// Length of the `W1` polylines, metres.
+    pub w1_length_m: f64,
+    /// Length of the `W2` segments, metres.
+    pub w2_length_m: f64,
+    /// Contour length between the ends of the `W3` areas, metres.
+    pub w3_length_m: f64,
+    /// Part of the `W3` contour the oracle calls touchable, metres.
+    pub false_w3_m: f64,
+    /// Contour length between the ends of the areas left unknown, metres.
+    pub unknown_left_m: f64,
+    /// Largest distance from a detected `W1` point to the true surface, metres.
+    pub shape_error_max_m: f64,
+    /// Mean distance from the detected `W1` points to the true surface, metres.
+    pub shape_error_mean_m: f64,
+}
+
+const SAMPLE_M: f64 = 5e-4;
+
+fn polyline_length(p: &[Vec2]) -> f64 {
+    p.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
+}
+
+/// Score `exp` on `world` against `touch` (computed for the probe the run used).
+pub fn score(world: &World, touch: &Touchability, exp: &Exploration) -> Metrics {
+    let tol = world.eps().max(1e-3);
+    let mut segs: Vec<Segment> = Vec::new();
+    for line in &exp.w1 {
+        for w in line.windows(2) {
+            segs.push(Segment::new(w[0], w[1]));
+        }
+        if line.len() == 1 {
+            segs.push(Segment::new(line[0], line[0]));
+        }
+    }
+    for s in &exp.w2 {
+        segs.push(Segment::new(s[0], s[1]));
+    }
+    let near = |p: Vec2| segs.iter().any(|s| s.distance_to(p) <= tol);
+    let mut m = Metrics {
+        contour_length_m: touch.contour_length_m(),
+        touchable_length_m: touch.touchable_length_m(),
+        ..Metrics::default()
+    };
+    let mut covered = 0.0;
+    let contours: Vec<Polyline> = world.lids().iter().map(|&l| world.lid_contour(l)).collect();
+    for (k, lid) in touch.lids.iter().enumerate() {
+        let c = &contours[k];
+        let n = (c.length() / SAMPLE_M).ceil().max(1.0) as usize;
+        let ds = c.length() / n as f64;
+        for i in 0..n {
+            let s = (i as f64 + 0.5) * ds;
+            if !lid.is_untouchable_at(s) && near(c.point_at(s)) {
+                covered += ds;
+            }
+        }
+    }
+    m.coverage = if m.touchable_length_m > 0.0 {
+        (covered / m.touchable_length_m).min(1.0)
+    } else {
+        1.0
+    };
+    m.w1_length_m = exp.w1.iter().map(|l| polyline_length(l)).sum();
+    m.w2_length_m = exp.w2.iter().map(|s| (s[1] - s[0]).norm()).sum();
+    m.detected_length_m = m.w1_length_m + m.w2_length_m;
+    // Contour stretches claimed W3 or left unknown: between the projections of their ends.
+    let stretch = |a: Vec2, b: Vec2| -> (usize, f64, f64) {
+        let mut best = (0, 0.0, 0.0, f64::INFINITY);
+        for (k, c) in contours.iter().enumerate() {
+            let (sa, da) = c.project(a);
+            let (sb, db) = c.project(b);
+            if da + db < best.3 {
+                best = (k, sa.min(sb), sa.max(sb), da + db);
+            }
+        }
+        (best.0, best.1, best.2)
+    };
+    for w in &exp.w3 {
+        let (k, s0, s1) = stretch(w[0], w[1]);
+        m.w3_length_m += s1 - s0;
+        let lid = &touch.lids[k];
+        let n = ((s1 - s0) / SAMPLE_M).ceil().max(1.0) as usize;
+        let ds = (s1 - s0) / n as f64;
+        m.false_w3_m += (0..n)
+            .filter(|&i| !lid.is_untouchable_at(s0 + (i as f64 + 0.5) * ds))
+            .count() as f64
+            * ds;
+    }
+    for a in &exp.unknown {
+        let (_, s0, s1) = stretch(a.a, a.b);
+        m.unknown_left_m += s1 - s0;
+    }
+    let (mut count, mut sum, mut worst) = (0usize, 0.0, 0.0f64);
+    for line in &exp.w1 {
+        for &p in line {
+            let d = world.surface().project(p).1;
+            count += 1;
+            sum += d;
+            worst = worst.max(d);
+        }
+    }
+    m.shape_error_max_m = worst;
+    m.shape_error_mean_m = if count > 0 { sum / count as f64 } else { 0.0 };
+    m
+}

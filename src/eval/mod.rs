@@ -1,0 +1,10 @@
+//! Evaluation: run the planner on a world through a backend and score what it detected against
+//! the oracle. The only layer that sees both the planner's output and the ground truth.
+
+mod metrics;
+mod record;
+mod run;
+
+pub use metrics::{Metrics, score};
+pub use record::RunRecord;
+pub use run::{Backend, RunOutput, RunSettings, run_world};

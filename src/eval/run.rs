@@ -1,0 +1,216 @@
+//! One run: build the backend, explore, score, and fill the record.
+
+use super::{RunRecord, score};
+use crate::config::Config;
+use crate::ideal::IdealProbe;
+use crate::oracle::{Touchability, touchability};
+use crate::planner::explore::{Exploration, Status, explore};
+use crate::probe::{Probe, Sensors};
+use crate::sim::Rig;
+use crate::world::World;
+use serde::{Deserialize, Serialize};
+use std::time::Instant;
+
+/// Which probe the planner drives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Backend {
+    /// Exact geometry, no dynamics (zero-thickness probe).
+    Ideal,
+    /// The rapier rig.
+    #[default]
+    Physics,
+}
+
+impl Backend {
+    /// The name in records.
+    pub fn name(self) -> &'static str {
+        match self {
+            Backend::Ideal => "ideal",
+            Backend::Physics => "physics",
+        }
+    }
+}
+
+impl std::str::FromStr for Backend {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "ideal" => Ok(Backend::Ideal),
+            "physics" => Ok(Backend::Physics),
+            _ => Err(format!("unknown backend `{s}` (expected ideal or physics)")),
+        }
+    }
+}
+
+/// What to run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunSettings {
+    /// The backend.
+    pub backend: Backend,
+    /// The whole configuration (rig, planner, oracle).
+    pub config: Config,
+    /// Seed of the sensor noise.
+    pub seed: u64,
+}
+
+/// A finished run: the record, and what the picture needs.
+#[derive(Debug, Clone)]
+pub struct RunOutput {
+    /// The record.
+    pub record: RunRecord,
+    /// The planner's output (absent if the run errored before exploring).
+    pub exploration: Option<Exploration>,
+    /// The oracle for the probe used.
+    pub touch: Option<Touchability>,
+}
+
+fn finite(s: &Sensors) -> bool {
+    s.joint_pos
+        .iter()
+        .chain(s.probe_dir.iter())
+        .all(|v| v.is_finite())
+        && s.end_torque_nm.is_finite()
+}
+
+/// Run the planner on `world`; failures become a record with their status, never a panic.
+pub fn run_world(world: &World, settings: &RunSettings) -> RunOutput {
+    let t0 = Instant::now();
+    let cfg = &settings.config;
+    let mut rig_cfg = cfg.rig.clone();
+    rig_cfg.noise_seed = settings.seed;
+    let mut record = RunRecord {
+        world: world.name().to_string(),
+        backend: settings.backend.name().to_string(),
+        strategy: "pulling".to_string(),
+        seed: settings.seed,
+        mu_s: rig_cfg.mu_s,
+        mu_k: rig_cfg.mu_k,
+        tau0: rig_cfg.tau0_nm,
+        probe_length_m: 0.0,
+        probe_radius_m: if settings.backend == Backend::Ideal {
+            0.0
+        } else {
+            rig_cfg.probe.radius_m
+        },
+        status: "error".to_string(),
+        error: None,
+        contour_length_m: 0.0,
+        touchable_length_m: 0.0,
+        detected_length_m: 0.0,
+        coverage: 0.0,
+        w1_length_m: 0.0,
+        w2_length_m: 0.0,
+        w3_length_m: 0.0,
+        false_w3_m: 0.0,
+        unknown_left_m: 0.0,
+        shape_error_max_m: 0.0,
+        shape_error_mean_m: 0.0,
+        pushing_slide_m: 0.0,
+        jam_events: 0,
+        stick_slip_events: 0,
+        max_penetration_m: 0.0,
+        insertions: 0,
+        swings: 0,
+        traces: 0,
+        escapes: 0,
+        areas_registered: 0,
+        sim_time_s: 0.0,
+        steps: 0,
+        wall_time_s: 0.0,
+    };
+    let lids: Vec<_> = world.lids().iter().map(|&l| world.lid_points(l)).collect();
+    let result =
+        std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match settings.backend {
+            Backend::Physics => {
+                let mut rig = Rig::new(world, &rig_cfg).map_err(|e| e.to_string())?;
+                let exp = explore(&mut rig, &lids, world.eps(), &cfg.planner);
+                let ok = finite(Probe::sensors(&rig));
+                Ok((
+                    exp,
+                    *rig.arm(),
+                    rig.instruments(),
+                    ok,
+                    rig.instruments().sim_time_s,
+                    rig.instruments().steps,
+                ))
+            }
+            Backend::Ideal => {
+                let mut p = IdealProbe::new(world, &rig_cfg).map_err(|e| e.to_string())?;
+                let exp = explore(&mut p, &lids, world.eps(), &cfg.planner);
+                Ok((
+                    exp,
+                    *p.arm(),
+                    Default::default(),
+                    true,
+                    p.time_s(),
+                    p.steps(),
+                ))
+            }
+        }));
+    let out = match result {
+        Ok(Ok(v)) => Ok(v),
+        Ok(Err(e)) => Err(e),
+        Err(panic) => Err(panic
+            .downcast_ref::<String>()
+            .cloned()
+            .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
+            .unwrap_or_else(|| "panic".to_string())),
+    };
+    let (exp, arm, inst, ok, sim_time, steps) = match out {
+        Ok(v) => v,
+        Err(e) => {
+            record.error = Some(e);
+            record.wall_time_s = t0.elapsed().as_secs_f64();
+            return RunOutput {
+                record,
+                exploration: None,
+                touch: None,
+            };
+        }
+    };
+    let shape = crate::geometry::ProbeShape {
+        length_m: arm.probe_m,
+        radius_m: record.probe_radius_m,
+    };
+    let touch = touchability(world, shape, &cfg.oracle);
+    let m = score(world, &touch, &exp);
+    record.probe_length_m = arm.probe_m;
+    record.status = if !ok {
+        "diverged"
+    } else if exp.status == Status::Complete {
+        "complete"
+    } else {
+        "incomplete"
+    }
+    .to_string();
+    record.contour_length_m = m.contour_length_m;
+    record.touchable_length_m = m.touchable_length_m;
+    record.detected_length_m = m.detected_length_m;
+    record.coverage = m.coverage;
+    record.w1_length_m = m.w1_length_m;
+    record.w2_length_m = m.w2_length_m;
+    record.w3_length_m = m.w3_length_m;
+    record.false_w3_m = m.false_w3_m;
+    record.unknown_left_m = m.unknown_left_m;
+    record.shape_error_max_m = m.shape_error_max_m;
+    record.shape_error_mean_m = m.shape_error_mean_m;
+    record.pushing_slide_m = inst.pushing_slide_m;
+    record.jam_events = inst.jam_events;
+    record.stick_slip_events = inst.stick_slip_events;
+    record.max_penetration_m = inst.max_penetration_m;
+    let c = exp.counters;
+    record.insertions = c.insertions;
+    record.swings = c.swings;
+    record.traces = c.traces;
+    record.escapes = c.escapes;
+    record.areas_registered = c.areas_registered;
+    record.sim_time_s = sim_time;
+    record.steps = steps;
+    record.wall_time_s = t0.elapsed().as_secs_f64();
+    RunOutput {
+        record,
+        exploration: Some(exp),
+        touch: Some(touch),
+    }
+}

@@ -1,0 +1,554 @@
+//! The exploration loop: areas from a depth-first queue; for each, the `W2` test, the initial
+//! pass (or `W3`), the bisection search, tracing towards `A` and `B` with registration of what
+//! is left, and the infinite-loop escape. Every run ends: budgets stop it as incomplete.
+
+use super::area::{Area, Destination, Posture};
+use super::regions::{initial_pass, swing_limits};
+use super::tracing::{FinalState, final_state, tracing_plan};
+use crate::geometry::{Segment, Vec2, angle_of, cross};
+use crate::probe::{MotionEnd, Probe, Sensors, TraceCommand, TraceControl, Turn};
+use serde::{Deserialize, Serialize};
+
+/// The planner's parameters; lengths derive from the world's `eps` unless set.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PlannerConfig {
+    /// Lean of the tracing direction from `-t*`, radians (inside `K`, so `v·t* = -cos(lean)`).
+    pub lean_rad: f64,
+    /// Most swing–divide–insert rounds of one bisection search.
+    pub max_bisections: usize,
+    /// Convergence of the bisection: the tip moved less than `eps ×` this, fraction.
+    pub converge_eps_frac: f64,
+    /// A contact point within `eps ×` this of an earlier one is "the same point", fraction.
+    pub same_point_eps_frac: f64,
+    /// How many times an area may come back before the escape splits it.
+    pub repeat_limit: usize,
+    /// The tip starts an insertion this far above the lid, metres.
+    pub approach_clearance_m: f64,
+    /// Most areas processed in one run.
+    pub max_areas: usize,
+    /// Most primitive motions in one run.
+    pub max_primitives: usize,
+    /// Simulated-time budget of one run, seconds.
+    pub max_sim_time_s: f64,
+}
+
+impl Default for PlannerConfig {
+    fn default() -> Self {
+        PlannerConfig {
+            lean_rad: std::f64::consts::FRAC_PI_4,
+            max_bisections: 12,
+            converge_eps_frac: 0.25,
+            same_point_eps_frac: 0.5,
+            repeat_limit: 2,
+            approach_clearance_m: 0.01,
+            max_areas: 400,
+            max_primitives: 6000,
+            max_sim_time_s: 3600.0,
+        }
+    }
+}
+
+/// How a run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Status {
+    /// No unknown area is left.
+    Complete,
+    /// A budget ran out with areas left.
+    Incomplete,
+}
+
+/// The per-run counters of the algorithm's parts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct PlannerCounters {
+    /// Insertions.
+    pub insertions: u64,
+    /// Swings.
+    pub swings: u64,
+    /// Tracing motions.
+    pub traces: u64,
+    /// Infinite-loop escapes.
+    pub escapes: u64,
+    /// Areas registered (beyond the initial lids).
+    pub areas_registered: u64,
+    /// Tracing Case 1 (reached `P_fin`).
+    pub case1: u64,
+    /// Case 2-1 (jump inside the area).
+    pub case2_1: u64,
+    /// Case 2-2 (jump outside the area).
+    pub case2_2: u64,
+    /// Case 2-3 (left into free space).
+    pub case2_3: u64,
+    /// Case 3 (`v·t > 0`).
+    pub case3: u64,
+    /// Case 4 (no motion along `v`).
+    pub case4: u64,
+    /// Areas closed as `W2`.
+    pub w2_closures: u64,
+    /// Areas verified non-reachable (`W3`).
+    pub w3_verdicts: u64,
+}
+
+/// The planner's output: only what it sensed and decided.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Exploration {
+    /// How it ended.
+    pub status: Status,
+    /// `W1`: polylines of sensed tip contact points.
+    pub w1: Vec<Vec<Vec2>>,
+    /// `W2`: areas closed by their chord.
+    pub w2: Vec<[Vec2; 2]>,
+    /// `W3`: areas verified non-reachable.
+    pub w3: Vec<[Vec2; 2]>,
+    /// Every area registered, in order.
+    pub registered: Vec<Area>,
+    /// Areas still unknown when it stopped.
+    pub unknown: Vec<Area>,
+    /// `(end joint, tip)` at the end of each primitive.
+    pub postures: Vec<(Vec2, Vec2)>,
+    /// The counters.
+    pub counters: PlannerCounters,
+}
+
+/// Most Case 2-1 continuations of one tracing motion.
+const MAX_CONTINUATIONS: usize = 50;
+
+struct Run<'a> {
+    probe: &'a mut dyn Probe,
+    cfg: PlannerConfig,
+    eps: f64,
+    out: Exploration,
+    primitives: usize,
+    seen: Vec<(Vec2, Vec2, usize)>,
+}
+
+/// Explore every lid `(A0, B0)` with `probe`; `eps` is the world's smoothness scale.
+pub fn explore(
+    probe: &mut dyn Probe,
+    lids: &[(Vec2, Vec2)],
+    eps: f64,
+    cfg: &PlannerConfig,
+) -> Exploration {
+    let mut run = Run {
+        probe,
+        cfg: *cfg,
+        eps,
+        out: Exploration {
+            status: Status::Complete,
+            w1: Vec::new(),
+            w2: Vec::new(),
+            w3: Vec::new(),
+            registered: Vec::new(),
+            unknown: Vec::new(),
+            postures: Vec::new(),
+            counters: PlannerCounters::default(),
+        },
+        primitives: 0,
+        seen: Vec::new(),
+    };
+    for &(a0, b0) in lids {
+        let lid = Segment::new(a0, b0);
+        let mut stack = vec![Area::lid(a0, b0)];
+        let mut processed = 0;
+        while let Some(area) = stack.pop() {
+            if run.over_budget() || processed >= run.cfg.max_areas {
+                stack.push(area);
+                run.out.unknown.append(&mut stack);
+                run.out.status = Status::Incomplete;
+                break;
+            }
+            processed += 1;
+            run.area(area, lid, &mut stack);
+        }
+    }
+    run.out
+}
+
+impl Run<'_> {
+    fn over_budget(&self) -> bool {
+        self.primitives >= self.cfg.max_primitives
+            || self.probe.sensors().time_s >= self.cfg.max_sim_time_s
+    }
+
+    fn note(&mut self) {
+        self.primitives += 1;
+        let s = self.probe.sensors();
+        let tip = s.joint_pos + s.probe_dir * self.probe.arm().probe_m;
+        self.out.postures.push((s.joint_pos, tip));
+    }
+
+    fn tip_point(s: &Sensors) -> Option<Vec2> {
+        s.tip().map(|t| s.point_at(t.s_m))
+    }
+
+    fn same(&self, p: Vec2, q: Vec2) -> bool {
+        (p - q).norm() < self.cfg.same_point_eps_frac * self.eps
+    }
+
+    /// How often an area with these ends has come up before.
+    fn repeats(&mut self, area: &Area) -> usize {
+        let tol = self.cfg.same_point_eps_frac * self.eps;
+        for e in &mut self.seen {
+            if (e.0 - area.a).norm() < tol && (e.1 - area.b).norm() < tol {
+                e.2 += 1;
+                return e.2;
+            }
+        }
+        self.seen.push((area.a, area.b, 0));
+        0
+    }
+
+    fn push_area(&mut self, area: Area, stack: &mut Vec<Area>) {
+        self.out.counters.areas_registered += 1;
+        self.out.registered.push(area);
+        stack.push(area);
+    }
+
+    fn area(&mut self, area: Area, lid: Segment, stack: &mut Vec<Area>) {
+        if area.closes_below(self.eps) {
+            self.out.w2.push([area.a, area.b]);
+            self.out.counters.w2_closures += 1;
+            return;
+        }
+        let repeat = self.repeats(&area);
+        let Some(pass) = initial_pass(&area, lid) else {
+            self.out.w3.push([area.a, area.b]);
+            self.out.counters.w3_verdicts += 1;
+            return;
+        };
+        let Some(first) = self.pass(lid, pass.on_lid, pass.direction()) else {
+            self.out.w3.push([area.a, area.b]);
+            self.out.counters.w3_verdicts += 1;
+            return;
+        };
+        if self.same(first.contact, area.a) || self.same(first.contact, area.b) {
+            // The pass only found an end again: nothing between A and B can be reached.
+            self.out.w3.push([area.a, area.b]);
+            self.out.counters.w3_verdicts += 1;
+            return;
+        }
+        if repeat >= self.cfg.repeat_limit {
+            // Infinite-loop escape: split at the new contact and go on with the halves.
+            self.out.counters.escapes += 1;
+            self.out.w1.push(vec![first.contact]);
+            let (l, r) = area.split(first);
+            self.push_area(r, stack);
+            self.push_area(l, stack);
+            return;
+        }
+        let (d_posture, state) = self.bisection(&area, first);
+        self.trace_from(&area, d_posture, state, stack);
+    }
+
+    /// The posture that found the area's end towards `dest`; an initial lid's ends have none, so
+    /// a posture straight above the end (in `F`) stands in for it.
+    fn end_posture(&self, area: &Area, dest: Destination) -> Posture {
+        let (end, p) = match dest {
+            Destination::A => (area.a, area.posture_a),
+            Destination::B => (area.b, area.posture_b),
+        };
+        p.unwrap_or_else(|| {
+            let d = (area.b - area.a).normalize();
+            let up = Vec2::new(-d.y, d.x);
+            Posture {
+                joint: end + up * self.probe.arm().probe_m,
+                contact: end,
+            }
+        })
+    }
+
+    /// Move through `F` to put the end joint at `joint` with the probe at `angle`, the probe wholly
+    /// above the lid's line at both ends: back out along the probe until the tip clears the lid
+    /// line, rise until no turn can bring the tip below it, cross, turn, and come down. Everything
+    /// strictly above the lid's line is in `F` (the lid is an edge of the convex hull).
+    fn go_to(&mut self, lid: Segment, joint: Vec2, angle: f64) -> bool {
+        let l = self.probe.arm().probe_m;
+        let clear = self.cfg.approach_clearance_m;
+        let d = (lid.b - lid.a).normalize();
+        let up = Vec2::new(-d.y, d.x);
+        let height = |p: Vec2| (p - lid.a).dot(&up);
+        let s = self.probe.sensors().clone();
+        let tip = s.joint_pos + s.probe_dir * l;
+        let mut ok = true;
+        if height(tip) < clear || height(s.joint_pos) < l + clear {
+            // Retract along the probe, then rise along the lid's normal.
+            let retract = if s.probe_dir.dot(&up) < -1e-3 {
+                ((clear - height(tip)) / -s.probe_dir.dot(&up)).max(0.0)
+            } else {
+                0.0
+            };
+            let after = s.joint_pos - s.probe_dir * retract;
+            let high = after + up * (l + clear - height(after)).max(0.0);
+            ok &= self.probe.move_free(retract, high, s.probe_angle()).end == MotionEnd::Limit;
+            self.note();
+        }
+        let now = self.probe.sensors().joint_pos;
+        let cruise = (l + clear).max(height(now));
+        let over = joint + up * (cruise - height(joint)).max(0.0);
+        ok &= self.probe.move_free(0.0, over, angle).end == MotionEnd::Limit;
+        self.note();
+        ok &= self.probe.move_free(0.0, joint, angle).end == MotionEnd::Limit;
+        self.note();
+        ok
+    }
+
+    /// An initial pass: move above the lid on the line and insert. Returns the tip contact.
+    fn pass(&mut self, lid: Segment, on_lid: Vec2, dir: Vec2) -> Option<Posture> {
+        let l = self.probe.arm().probe_m;
+        let joint = on_lid - dir * (l + self.cfg.approach_clearance_m);
+        if !self.go_to(lid, joint, angle_of(dir)) {
+            return None;
+        }
+        let ins = self.probe.insert(2.0 * l);
+        self.out.counters.insertions += 1;
+        self.note();
+        if ins.end != MotionEnd::Contact {
+            return None;
+        }
+        let s = self.probe.sensors();
+        let tip = Self::tip_point(s)?;
+        if s.contacts.iter().any(|c| c.face != crate::probe::Face::Tip) {
+            return None;
+        }
+        Some(Posture {
+            joint: s.joint_pos,
+            contact: tip,
+        })
+    }
+
+    /// Swing–divide–insert until the tip converges; returns the final posture and state.
+    fn bisection(&mut self, area: &Area, start: Posture) -> (Posture, FinalState) {
+        let mut current = start;
+        for _ in 0..self.cfg.max_bisections {
+            if self.over_budget() {
+                break;
+            }
+            let free = self.probe.rotation_freedom();
+            if !free.ccw_free && !free.cw_free {
+                break;
+            }
+            let s = self.probe.sensors().clone();
+            let (lim_ccw, lim_cw) = swing_limits(area, s.joint_pos, s.probe_angle());
+            let turn = match (free.ccw_free, free.cw_free) {
+                (true, false) => Turn::Ccw,
+                (false, true) => Turn::Cw,
+                _ => {
+                    if lim_ccw >= lim_cw {
+                        Turn::Ccw
+                    } else {
+                        Turn::Cw
+                    }
+                }
+            };
+            let limit = if turn == Turn::Ccw { lim_ccw } else { lim_cw };
+            if limit < 1e-3 {
+                break;
+            }
+            let sw = self.probe.swing(turn, limit);
+            self.out.counters.swings += 1;
+            self.note();
+            self.probe.rotate_by(-turn.sign() * 0.5 * sw.travelled);
+            self.note();
+            let ins = self.probe.insert(2.0 * self.probe.arm().probe_m);
+            self.out.counters.insertions += 1;
+            self.note();
+            let s = self.probe.sensors();
+            let Some(tip) = Self::tip_point(s).filter(|_| ins.end == MotionEnd::Contact) else {
+                break;
+            };
+            let moved = (tip - current.contact).norm();
+            current = Posture {
+                joint: s.joint_pos,
+                contact: tip,
+            };
+            if moved < self.cfg.converge_eps_frac * self.eps {
+                break;
+            }
+        }
+        let free = self.probe.rotation_freedom();
+        (current, final_state(self.probe.sensors(), free))
+    }
+
+    fn trace_from(&mut self, area: &Area, d: Posture, state: FinalState, stack: &mut Vec<Area>) {
+        let t = (d.contact - d.joint).normalize();
+        let plan = tracing_plan(state, t, self.cfg.lean_rad);
+        let angle_d = angle_of(t);
+        let mut first_leg = true;
+        for choice in &plan {
+            if !first_leg {
+                // Back to the local concave point for the other direction.
+                let mv = self.probe.move_free(0.01, d.joint - t * 0.005, angle_d);
+                self.note();
+                if mv.end != MotionEnd::Limit {
+                    continue;
+                }
+                self.probe.insert(0.05);
+                self.out.counters.insertions += 1;
+                self.note();
+            }
+            first_leg = false;
+            self.trace_leg(area, d, choice.v, choice.torque_sign, choice.dest, stack, 0);
+        }
+        if plan.len() == 1 {
+            // Theorem 4 traces one way only from this state: the other side stays unknown,
+            // an area between the local point and that end.
+            let other = if plan[0].dest == Destination::A {
+                Destination::B
+            } else {
+                Destination::A
+            };
+            let fin = self.end_posture(area, other);
+            let a = Area::register(other, d, fin);
+            self.push_area(a, stack);
+        }
+    }
+
+    /// One tracing motion from posture `d` towards `dest`.
+    #[allow(clippy::too_many_arguments)]
+    fn trace_leg(
+        &mut self,
+        area: &Area,
+        d: Posture,
+        v: Vec2,
+        torque_sign: f64,
+        dest: Destination,
+        stack: &mut Vec<Area>,
+        depth: usize,
+    ) {
+        let fin = if dest == Destination::A {
+            area.a
+        } else {
+            area.b
+        };
+        let eps = self.eps;
+        let l = self.probe.arm().probe_m;
+        let mut line = vec![d.contact];
+        let mut last = d;
+        let mut missing = 0usize;
+        #[derive(PartialEq)]
+        enum Stop {
+            None,
+            Reached,
+            Jump(Option<Posture>),
+            Pushing,
+        }
+        let mut why = Stop::None;
+        let jump_tol = 4.0 * eps;
+        let max_d = 3.0 * ((area.a - area.b).norm() + l);
+        let out = self.probe.trace(
+            TraceCommand {
+                direction: v,
+                torque_sign,
+                max_distance_m: max_d,
+            },
+            &mut |s: &Sensors| {
+                let probe = Segment::new(s.joint_pos, s.joint_pos + s.probe_dir * l);
+                if probe.distance_to(fin) < eps {
+                    why = Stop::Reached;
+                    return TraceControl::Stop;
+                }
+                if v.dot(&s.probe_dir) > 0.0 {
+                    why = Stop::Pushing;
+                    return TraceControl::Stop;
+                }
+                let side = s
+                    .contacts
+                    .iter()
+                    .find(|c| c.face != crate::probe::Face::Tip);
+                match (s.tip().map(|t| s.point_at(t.s_m)), side) {
+                    (Some(tip), None) if (tip - last.contact).norm() <= jump_tol => {
+                        missing = 0;
+                        if (tip - *line.last().unwrap()).norm() > 0.25 * eps {
+                            line.push(tip);
+                        }
+                        last = Posture {
+                            joint: s.joint_pos,
+                            contact: tip,
+                        };
+                        TraceControl::Continue
+                    }
+                    (Some(tip), None) => {
+                        why = Stop::Jump(Some(Posture {
+                            joint: s.joint_pos,
+                            contact: tip,
+                        }));
+                        TraceControl::Stop
+                    }
+                    (_, Some(c)) => {
+                        why = Stop::Jump(Some(Posture {
+                            joint: s.joint_pos,
+                            contact: s.point_at(c.s_m),
+                        }));
+                        TraceControl::Stop
+                    }
+                    (None, None) => {
+                        missing += 1;
+                        // A brief loss is noise; a lasting one means the probe left into free space.
+                        if missing > 20 {
+                            why = Stop::Jump(None);
+                            TraceControl::Stop
+                        } else {
+                            TraceControl::Continue
+                        }
+                    }
+                }
+            },
+        );
+        self.out.counters.traces += 1;
+        self.note();
+        if line.len() >= 2 {
+            self.out.w1.push(line);
+        }
+        let fin_posture = self.end_posture(area, dest);
+        match why {
+            Stop::Reached => {
+                self.out.counters.case1 += 1;
+                if let Some(w) = self.out.w1.last_mut() {
+                    w.push(fin);
+                } else {
+                    self.out.w1.push(vec![last.contact, fin]);
+                }
+            }
+            Stop::Jump(Some(second)) if self.inside(area, second.contact) => {
+                // Case 2-1: register (P1st, P2nd) and keep tracing from P2nd.
+                self.out.counters.case2_1 += 1;
+                let a = Area::register(dest, last, second);
+                self.push_area(a, stack);
+                let s = self.probe.sensors();
+                let on_tip = s.tip().is_some()
+                    && s.contacts.iter().all(|c| c.face == crate::probe::Face::Tip);
+                if on_tip && depth < MAX_CONTINUATIONS && !self.over_budget() {
+                    self.trace_leg(area, second, v, torque_sign, dest, stack, depth + 1);
+                } else {
+                    self.push_area(Area::register(dest, second, fin_posture), stack);
+                }
+            }
+            Stop::Jump(Some(_)) => {
+                self.out.counters.case2_2 += 1;
+                self.push_area(Area::register(dest, last, fin_posture), stack);
+            }
+            Stop::Jump(None) => {
+                self.out.counters.case2_3 += 1;
+                self.push_area(Area::register(dest, last, fin_posture), stack);
+            }
+            Stop::Pushing => {
+                self.out.counters.case3 += 1;
+                self.push_area(Area::register(dest, last, fin_posture), stack);
+            }
+            Stop::None => {
+                // The motion ended by itself: blocked (Case 4) or out of distance/time.
+                self.out.counters.case4 += 1;
+                let _ = out;
+                self.push_area(Area::register(dest, last, fin_posture), stack);
+            }
+        }
+    }
+
+    /// Whether a contact lies on the area's own contour (`Int(AB)`): on the solid side of its
+    /// chord, between the rays from the chord's ends.
+    fn inside(&self, area: &Area, p: Vec2) -> bool {
+        let d = area.b - area.a;
+        cross(d, p - area.a) <= 0.5 * self.eps * d.norm()
+    }
+}

@@ -1,0 +1,103 @@
+//! The planner on the ideal backend: what already reaches the figures, and what every run
+//! must be (ends, scored, with its record fields).
+
+mod common;
+
+use pullsense::config::Config;
+use pullsense::eval::{Backend, RunSettings, run_world};
+
+fn ideal(name: &str) -> pullsense::eval::RunOutput {
+    let w = common::hand_made(name);
+    run_world(
+        &w,
+        &RunSettings {
+            backend: Backend::Ideal,
+            config: Config::default(),
+            seed: 0,
+        },
+    )
+}
+
+#[test]
+fn open_pits_are_fully_traced_by_pulling() {
+    for name in ["v-groove", "sawtooth"] {
+        let out = ideal(name);
+        let r = &out.record;
+        assert_eq!(r.status, "complete", "{name}");
+        assert!(r.coverage >= 0.99, "{name}: coverage {}", r.coverage);
+        assert!(
+            r.shape_error_max_m <= 5e-4,
+            "{name}: shape error {}",
+            r.shape_error_max_m
+        );
+        assert!(
+            r.false_w3_m <= 0.01 * r.touchable_length_m,
+            "{name}: false W3 {}",
+            r.false_w3_m
+        );
+        assert!(r.traces >= 2 && r.insertions >= 1);
+    }
+}
+
+#[test]
+fn every_hand_made_world_ends_with_a_scored_record() {
+    for f in common::world_files() {
+        let w = common::load(&f);
+        let out = run_world(
+            &w,
+            &RunSettings {
+                backend: Backend::Ideal,
+                config: Config::default(),
+                seed: 0,
+            },
+        );
+        let r = &out.record;
+        assert!(
+            r.status == "complete" || r.status == "incomplete",
+            "{}: {}",
+            r.world,
+            r.status
+        );
+        assert!((0.0..=1.0).contains(&r.coverage));
+        assert!(r.touchable_length_m > 0.0 && r.contour_length_m >= r.touchable_length_m);
+        let json = serde_json::to_value(r).unwrap();
+        for key in [
+            "world",
+            "backend",
+            "strategy",
+            "seed",
+            "mu_s",
+            "mu_k",
+            "tau0",
+            "probe_length_m",
+            "probe_radius_m",
+            "status",
+            "error",
+            "contour_length_m",
+            "touchable_length_m",
+            "detected_length_m",
+            "coverage",
+            "w1_length_m",
+            "w2_length_m",
+            "w3_length_m",
+            "false_w3_m",
+            "unknown_left_m",
+            "shape_error_max_m",
+            "shape_error_mean_m",
+            "pushing_slide_m",
+            "jam_events",
+            "stick_slip_events",
+            "max_penetration_m",
+            "insertions",
+            "swings",
+            "traces",
+            "escapes",
+            "areas_registered",
+            "sim_time_s",
+            "steps",
+            "wall_time_s",
+        ] {
+            assert!(json.get(key).is_some(), "record lacks {key}");
+        }
+    }
+}
