@@ -6,8 +6,8 @@ use crate::world::{Family, World, generate};
 use rayon::prelude::*;
 use std::fmt::Write;
 
-/// Untouchable length above which a world counts as holding never-touchable contour, metres
-/// (well above the few millimetres a 1 mm probe cannot reach in concave corners).
+/// Length of one never-touchable stretch above which a world counts as holding never-touchable
+/// contour, metres (well above the millimetre or two a 1 mm probe cannot reach in a corner).
 pub const HIDDEN_CONTOUR_MIN_M: f64 = 0.005;
 
 /// Which worlds to survey.
@@ -36,6 +36,8 @@ pub struct SurveyRow {
     pub contour_length_m: f64,
     /// Touchable length, metres.
     pub touchable_length_m: f64,
+    /// The longest never-touchable interval, metres.
+    pub largest_hidden_m: f64,
 }
 
 impl SurveyRow {
@@ -43,9 +45,9 @@ impl SurveyRow {
     pub fn touchable_fraction(&self) -> f64 {
         self.touchable_length_m / self.contour_length_m
     }
-    /// Whether the world holds never-touchable contour (more than [`HIDDEN_CONTOUR_MIN_M`]).
+    /// Whether the world holds a never-touchable stretch longer than [`HIDDEN_CONTOUR_MIN_M`].
     pub fn has_hidden_contour(&self) -> bool {
-        self.contour_length_m - self.touchable_length_m > HIDDEN_CONTOUR_MIN_M
+        self.largest_hidden_m > HIDDEN_CONTOUR_MIN_M
     }
 }
 
@@ -80,6 +82,7 @@ pub fn survey(
                     probe_length_m: probe.length_m,
                     contour_length_m: t.contour_length_m(),
                     touchable_length_m: t.touchable_length_m(),
+                    largest_hidden_m: t.lids.iter().flat_map(|l| &l.untouchable).map(|iv| iv[1] - iv[0]).fold(0.0, f64::max),
                 }
             })
             .collect()
@@ -145,7 +148,7 @@ impl SurveyReport {
         }
         let _ = writeln!(
             s,
-            "worlds with never-touchable contour (> {} mm): {:.1}%",
+            "worlds with a never-touchable stretch > {} mm: {:.1}%",
             HIDDEN_CONTOUR_MIN_M * 1000.0,
             100.0 * self.hidden_fraction()
         );
