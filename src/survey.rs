@@ -82,7 +82,12 @@ pub fn survey(
                     probe_length_m: probe.length_m,
                     contour_length_m: t.contour_length_m(),
                     touchable_length_m: t.touchable_length_m(),
-                    largest_hidden_m: t.lids.iter().flat_map(|l| &l.untouchable).map(|iv| iv[1] - iv[0]).fold(0.0, f64::max),
+                    largest_hidden_m: t
+                        .lids
+                        .iter()
+                        .flat_map(|l| &l.untouchable)
+                        .map(|iv| iv[1] - iv[0])
+                        .fold(0.0, f64::max),
                 }
             })
             .collect()

@@ -70,7 +70,14 @@ fn undercut_worlds_hide_surface_and_mixed_often_does() {
     )
     .unwrap();
     assert!(under.hidden_fraction() >= 0.9, "{}", under.summary());
-    let pits = survey(&SurveyConfig { count: 60, ..cfg(Family::Pits) }, &Config::default()).unwrap();
+    let pits = survey(
+        &SurveyConfig {
+            count: 60,
+            ..cfg(Family::Pits)
+        },
+        &Config::default(),
+    )
+    .unwrap();
     assert_eq!(pits.hidden_fraction(), 0.0, "{}", pits.summary());
     // Varied: several lid counts and a wide spread of contour lengths.
     let lens: Vec<f64> = mixed.rows.iter().map(|r| r.contour_length_m).collect();

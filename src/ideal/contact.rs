@@ -20,6 +20,9 @@ pub struct Solid {
     edges: Vec<Segment>,
 }
 
+/// Contacts within this distance of the tip are tip contacts, metres.
+pub const TIP_ZONE_M: f64 = 1e-4;
+
 /// Distances closer than this count as touching, metres.
 pub const TOUCH_M: f64 = 1e-7;
 
@@ -90,7 +93,8 @@ impl Solid {
         for &v in &self.poly {
             if probe.distance_to(v) <= TOUCH_M {
                 let s = (v - joint).dot(&d) / len;
-                if s < len - 1e-6 {
+                // A vertex this close to the tip is the tip's own contact, not the side's.
+                if s < len - TIP_ZONE_M {
                     push(
                         s,
                         if cross(d, v - joint) >= 0.0 {

@@ -321,10 +321,25 @@ impl Probe for IdealProbe {
         let mut t = 0.0;
         let mut travelled = 0.0;
         while travelled < cmd.max_distance_m {
-            let ds = self.trace_step_m.min(cmd.max_distance_m - travelled);
             let (jp, ap) = (self.joint, self.angle);
-            self.joint += dir * ds;
-            if !self.settle(sense) || self.refresh(torque, dir * speed).is_err() {
+            let tip_before = self.tip();
+            // Halve the joint's step while the tip would slide more than twice as far along the
+            // surface: a continuous slide is followed, only a real jump stays a jump.
+            let mut ds = self.trace_step_m.min(cmd.max_distance_m - travelled);
+            let mut settled;
+            loop {
+                self.joint = jp + dir * ds;
+                self.angle = ap;
+                settled = self.settle(sense);
+                if !settled
+                    || (self.tip() - tip_before).norm() <= 2.0 * self.trace_step_m
+                    || ds < self.trace_step_m / 64.0
+                {
+                    break;
+                }
+                ds *= 0.5;
+            }
+            if !settled || self.refresh(torque, dir * speed).is_err() {
                 // No posture at the next joint position is free: the joint cannot move along v.
                 self.joint = jp;
                 self.angle = ap;

@@ -200,6 +200,17 @@ impl Run<'_> {
     }
 
     fn push_area(&mut self, area: Area, stack: &mut Vec<Area>) {
+        // Keep the orientation rule: the joints on the free side (`V > 0`).
+        let area = if area.is_oriented() {
+            area
+        } else {
+            Area {
+                a: area.b,
+                b: area.a,
+                posture_a: area.posture_b,
+                posture_b: area.posture_a,
+            }
+        };
         self.out.counters.areas_registered += 1;
         self.out.registered.push(area);
         stack.push(area);
@@ -217,17 +228,31 @@ impl Run<'_> {
             self.out.counters.w3_verdicts += 1;
             return;
         };
-        let Some(first) = self.pass(lid, pass.on_lid, pass.direction()) else {
+        // Theorem 1 aims at the middle of AB; if the pass only finds an end again, aim at the
+        // quarter points along AB before calling the area non-reachable.
+        let mut first = None;
+        for aim in [
+            pass.aim,
+            area.a + (area.b - area.a) * 0.25,
+            area.a + (area.b - area.a) * 0.75,
+        ] {
+            let dir = (aim - pass.on_lid).normalize();
+            if let Some(p) = self.pass(lid, pass.on_lid, dir)
+                && !self.same(p.contact, area.a)
+                && !self.same(p.contact, area.b)
+            {
+                first = Some(p);
+                break;
+            }
+            if self.over_budget() {
+                break;
+            }
+        }
+        let Some(first) = first else {
             self.out.w3.push([area.a, area.b]);
             self.out.counters.w3_verdicts += 1;
             return;
         };
-        if self.same(first.contact, area.a) || self.same(first.contact, area.b) {
-            // The pass only found an end again: nothing between A and B can be reached.
-            self.out.w3.push([area.a, area.b]);
-            self.out.counters.w3_verdicts += 1;
-            return;
-        }
         if repeat >= self.cfg.repeat_limit {
             // Infinite-loop escape: split at the new contact and go on with the halves.
             self.out.counters.escapes += 1;
@@ -238,7 +263,7 @@ impl Run<'_> {
             return;
         }
         let (d_posture, state) = self.bisection(&area, first);
-        self.trace_from(&area, d_posture, state, stack);
+        self.trace_from(&area, lid, d_posture, state, stack);
     }
 
     /// The posture that found the area's end towards `dest`; an initial lid's ends have none, so
@@ -370,25 +395,55 @@ impl Run<'_> {
         (current, final_state(self.probe.sensors(), free))
     }
 
-    fn trace_from(&mut self, area: &Area, d: Posture, state: FinalState, stack: &mut Vec<Area>) {
+    fn trace_from(
+        &mut self,
+        area: &Area,
+        lid: Segment,
+        d: Posture,
+        state: FinalState,
+        stack: &mut Vec<Area>,
+    ) {
         let t = (d.contact - d.joint).normalize();
         let plan = tracing_plan(state, t, self.cfg.lean_rad);
         let angle_d = angle_of(t);
         let mut first_leg = true;
         for choice in &plan {
+            let mut start = d;
             if !first_leg {
-                // Back to the local concave point for the other direction.
-                let mv = self.probe.move_free(0.01, d.joint - t * 0.005, angle_d);
-                self.note();
-                if mv.end != MotionEnd::Limit {
+                // Back to the local concave point through F for the other direction.
+                if !self.go_to(lid, d.joint - t * 0.005, angle_d) {
+                    let fin = self.end_posture(area, choice.dest);
+                    self.push_area(Area::register(choice.dest, d, fin), stack);
                     continue;
                 }
                 self.probe.insert(0.05);
                 self.out.counters.insertions += 1;
                 self.note();
+                let s = self.probe.sensors();
+                match Self::tip_point(s) {
+                    Some(tip) if (tip - d.contact).norm() < 4.0 * self.eps => {
+                        start = Posture {
+                            joint: s.joint_pos,
+                            contact: tip,
+                        };
+                    }
+                    _ => {
+                        let fin = self.end_posture(area, choice.dest);
+                        self.push_area(Area::register(choice.dest, d, fin), stack);
+                        continue;
+                    }
+                }
             }
             first_leg = false;
-            self.trace_leg(area, d, choice.v, choice.torque_sign, choice.dest, stack, 0);
+            self.trace_leg(
+                area,
+                start,
+                choice.v,
+                choice.torque_sign,
+                choice.dest,
+                stack,
+                0,
+            );
         }
         if plan.len() == 1 {
             // Theorem 4 traces one way only from this state: the other side stays unknown,
@@ -549,6 +604,14 @@ impl Run<'_> {
     /// chord, between the rays from the chord's ends.
     fn inside(&self, area: &Area, p: Vec2) -> bool {
         let d = area.b - area.a;
-        cross(d, p - area.a) <= 0.5 * self.eps * d.norm()
+        let len = d.norm();
+        let along = (p - area.a).dot(&d) / len;
+        let below = -cross(d, p - area.a) / len;
+        // Strictly beyond the chord, between its ends, and not one of the ends themselves.
+        below > 0.5 * self.eps
+            && along > -self.eps
+            && along < len + self.eps
+            && !self.same(p, area.a)
+            && !self.same(p, area.b)
     }
 }
