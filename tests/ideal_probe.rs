@@ -124,3 +124,18 @@ fn ideal_and_physics_insertions_agree() {
         );
     }
 }
+
+/// Regression: an insertion starting with the tip already on the surface ignored that contact
+/// and slid through the solid to the next edge (found on two-lids).
+#[test]
+fn insert_from_a_resting_contact_does_not_pass_through() {
+    let (_, mut p) = ideal("v-groove");
+    let l = p.arm().probe_m;
+    p.reset(v2(0.0, l + 0.02), -FRAC_PI_2).unwrap();
+    p.insert(1.0);
+    let again = p.insert(1.0);
+    assert_eq!(again.end, MotionEnd::Contact);
+    assert_eq!(again.travelled, 0.0);
+    let tip = again.sensors.point_at(again.sensors.tip().unwrap().s_m);
+    assert!((tip - v2(0.0, -0.08)).norm() < 1e-6);
+}

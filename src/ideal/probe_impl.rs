@@ -265,6 +265,20 @@ impl Probe for IdealProbe {
 
     fn insert(&mut self, max_distance_m: f64) -> MotionOutcome {
         let t = unit(self.angle);
+        // Already touching ahead: the probe cannot advance at all.
+        let nudge = t * 1e-6;
+        if self
+            .solid
+            .penetrates(self.joint + nudge, self.tip() + nudge)
+        {
+            let _ = self.refresh(0.0, Vec2::zeros());
+            let end = if self.sensors.in_contact() {
+                MotionEnd::Contact
+            } else {
+                MotionEnd::Blocked
+            };
+            return self.done(end, 0.0);
+        }
         let hit = self
             .solid
             .first_slide_hit(self.joint, self.tip(), t, TOUCH_M, max_distance_m);
