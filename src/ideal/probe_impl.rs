@@ -40,7 +40,7 @@ impl IdealProbe {
         let shape = zero.probe.shape_for(world);
         let arm = arm_layout(world, &zero, shape.length_m);
         let (a, b) = world.lid_points(world.lids()[0]);
-        let joint = (a + b) * 0.5 + Vec2::new(0.0, 0.6 * shape.length_m + 0.02);
+        let joint = (a + b) * 0.5 + Vec2::new(0.0, shape.length_m + 0.02);
         let mut p = IdealProbe {
             solid: Solid::new(world.solid()),
             arm,

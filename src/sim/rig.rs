@@ -78,13 +78,13 @@ pub struct Rig {
 
 impl Rig {
     /// Build a rig for `world`; the end joint starts above the middle of the first lid,
-    /// `0.6·L` above it, with the probe pointing straight down.
+    /// `L + 2 cm` above it (the tip 2 cm above the lid, in `F`), with the probe pointing straight down.
     pub fn new(world: &World, cfg: &RigConfig) -> Result<Rig, RigError> {
         cfg.validate().map_err(RigError::Config)?;
         let shape = cfg.probe.shape_for(world);
         let arm = arm_layout(world, cfg, shape.length_m);
         let (a, b) = world.lid_points(world.lids()[0]);
-        let start = (a + b) * 0.5 + Vec2::new(0.0, 0.6 * shape.length_m + 0.02);
+        let start = (a + b) * 0.5 + Vec2::new(0.0, shape.length_m + 0.02);
         let q = Self::ik(&arm, start, -std::f64::consts::FRAC_PI_2)?;
         let scene = Scene::build(world, arm, cfg, q);
         let ctrl = Controller {
