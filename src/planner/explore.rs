@@ -111,6 +111,9 @@ pub struct Exploration {
     pub counters: PlannerCounters,
 }
 
+/// Smallest sine of the angle between an insertion line and the lid for a pass to be tried.
+const MIN_PASS_DIVE: f64 = 0.1;
+
 /// Most Case 2-1 continuations of one tracing motion.
 const MAX_CONTINUATIONS: usize = 50;
 
@@ -322,7 +325,15 @@ impl Run<'_> {
     /// An initial pass: move above the lid on the line and insert. Returns the tip contact.
     fn pass(&mut self, lid: Segment, on_lid: Vec2, dir: Vec2) -> Option<Posture> {
         let l = self.probe.arm().probe_m;
-        let joint = on_lid - dir * (l + self.cfg.approach_clearance_m);
+        let d = (lid.b - lid.a).normalize();
+        let down = Vec2::new(d.y, -d.x);
+        let dive = dir.dot(&down);
+        if dive < MIN_PASS_DIVE {
+            // A line that barely crosses the lid would lay the probe along the shoulders.
+            return None;
+        }
+        // Start with the tip `approach_clearance_m` above the lid's line.
+        let joint = on_lid - dir * (l + self.cfg.approach_clearance_m / dive);
         if !self.go_to(lid, joint, angle_of(dir)) {
             return None;
         }
