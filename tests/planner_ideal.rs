@@ -101,3 +101,37 @@ fn every_hand_made_world_ends_with_a_scored_record() {
         }
     }
 }
+
+#[test]
+fn the_tracing_cases_and_the_escape_occur_across_the_hand_made_worlds() {
+    let mut total = pullsense::planner::explore::PlannerCounters::default();
+    for f in common::world_files() {
+        let w = common::load(&f);
+        let out = run_world(
+            &w,
+            &RunSettings {
+                backend: Backend::Ideal,
+                config: Config::default(),
+                seed: 0,
+            },
+        );
+        let c = out.exploration.expect("explored").counters;
+        total.case1 += c.case1;
+        total.case2_1 += c.case2_1;
+        total.case2_2 += c.case2_2;
+        total.case3 += c.case3;
+        total.escapes += c.escapes;
+        total.w2_closures += c.w2_closures;
+        total.w3_verdicts += c.w3_verdicts;
+        total.swings += c.swings;
+    }
+    // Cases 2-3 and 4 do not yet occur on these worlds with the ideal backend.
+    assert!(
+        total.case1 > 0 && total.case2_1 > 0 && total.case2_2 > 0 && total.case3 > 0,
+        "{total:?}"
+    );
+    assert!(
+        total.escapes > 0 && total.w2_closures > 0 && total.w3_verdicts > 0 && total.swings > 0,
+        "{total:?}"
+    );
+}
