@@ -240,7 +240,7 @@ impl Run<'_> {
             area.a + (area.b - area.a) * 0.75,
         ] {
             let dir = (aim - pass.on_lid).normalize();
-            let end_tol = 0.1 * self.eps;
+            let end_tol = 0.02 * self.eps;
             if let Some(p) = self.pass(lid, pass.on_lid, dir)
                 && (p.contact - area.a).norm() > end_tol
                 && (p.contact - area.b).norm() > end_tol
