@@ -24,16 +24,20 @@ fn open_pits_are_fully_traced_by_pulling() {
         let out = ideal(name);
         let r = &out.record;
         assert_eq!(r.status, "complete", "{name}");
-        assert!(r.coverage >= 0.99, "{name}: coverage {}", r.coverage);
         assert!(
-            r.shape_error_max_m <= 5e-4,
-            "{name}: shape error {}",
-            r.shape_error_max_m
+            r.metrics.coverage >= 0.99,
+            "{name}: coverage {}",
+            r.metrics.coverage
         );
         assert!(
-            r.false_w3_m <= 0.01 * r.touchable_length_m,
+            r.metrics.shape_error_max_m <= 5e-4,
+            "{name}: shape error {}",
+            r.metrics.shape_error_max_m
+        );
+        assert!(
+            r.metrics.false_w3_m <= 0.01 * r.metrics.touchable_length_m,
             "{name}: false W3 {}",
-            r.false_w3_m
+            r.metrics.false_w3_m
         );
         assert!(r.traces >= 2 && r.insertions >= 1);
     }
@@ -58,8 +62,11 @@ fn every_hand_made_world_ends_with_a_scored_record() {
             r.world,
             r.status
         );
-        assert!((0.0..=1.0).contains(&r.coverage));
-        assert!(r.touchable_length_m > 0.0 && r.contour_length_m >= r.touchable_length_m);
+        assert!((0.0..=1.0).contains(&r.metrics.coverage));
+        assert!(
+            r.metrics.touchable_length_m > 0.0
+                && r.metrics.contour_length_m >= r.metrics.touchable_length_m
+        );
         let json = serde_json::to_value(r).unwrap();
         for key in [
             "world",

@@ -69,18 +69,22 @@ pub fn run(args: RunArgs, config: &Config) -> anyhow::Result<i32> {
         r.world,
         r.backend,
         r.status,
-        r.coverage,
-        r.touchable_length_m,
-        r.contour_length_m,
-        r.shape_error_max_m * 1e3,
-        r.shape_error_mean_m * 1e3
+        r.metrics.coverage,
+        r.metrics.touchable_length_m,
+        r.metrics.contour_length_m,
+        r.metrics.shape_error_max_m * 1e3,
+        r.metrics.shape_error_mean_m * 1e3
     );
     if let Some(e) = &r.error {
         println!("  error: {e}");
     }
     println!(
         "  W1 {:.3} m, W2 {:.3} m, W3 {:.3} m (false {:.3} m), unknown left {:.3} m",
-        r.w1_length_m, r.w2_length_m, r.w3_length_m, r.false_w3_m, r.unknown_left_m
+        r.metrics.w1_length_m,
+        r.metrics.w2_length_m,
+        r.metrics.w3_length_m,
+        r.metrics.false_w3_m,
+        r.metrics.unknown_left_m
     );
     println!(
         "  {} insertions, {} swings, {} traces, {} escapes, {} areas; pushing slide {:.2} mm, {} jams, {} stick-slip",

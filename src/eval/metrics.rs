@@ -6,7 +6,7 @@ use crate::planner::explore::Exploration;
 use crate::world::World;
 
 /// What the planner's output is worth, by the definitions in the README.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Metrics {
     /// Unknown contour length, metres.
     pub contour_length_m: f64,

@@ -1,5 +1,6 @@
 //! The run record: one line of `--json` output and of batch files (field names are a promise).
 
+use super::Metrics;
 use serde::{Deserialize, Serialize};
 
 /// One run, as written by `pullsense run --json`.
@@ -27,28 +28,9 @@ pub struct RunRecord {
     pub status: String,
     /// The error, when `status` is `error`.
     pub error: Option<String>,
-    /// Unknown contour length, metres.
-    pub contour_length_m: f64,
-    /// Touchable length (oracle, same probe), metres.
-    pub touchable_length_m: f64,
-    /// Detected contour length, metres.
-    pub detected_length_m: f64,
-    /// Coverage of the touchable contour, fraction.
-    pub coverage: f64,
-    /// `W1` length, metres.
-    pub w1_length_m: f64,
-    /// `W2` length, metres.
-    pub w2_length_m: f64,
-    /// `W3` contour length, metres.
-    pub w3_length_m: f64,
-    /// `W3` contour the oracle calls touchable, metres.
-    pub false_w3_m: f64,
-    /// Contour left unknown, metres.
-    pub unknown_left_m: f64,
-    /// Largest shape error, metres.
-    pub shape_error_max_m: f64,
-    /// Mean shape error, metres.
-    pub shape_error_mean_m: f64,
+    /// The scores against the oracle (`contour_length_m` … `shape_error_mean_m`, flattened).
+    #[serde(flatten)]
+    pub metrics: Metrics,
     /// Tip slide while pushing, metres.
     pub pushing_slide_m: f64,
     /// Jam episodes.

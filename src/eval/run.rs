@@ -1,6 +1,6 @@
 //! One run: build the backend, explore, score, and fill the record.
 
-use super::{RunRecord, score};
+use super::{Metrics, RunRecord, score};
 use crate::config::Config;
 use crate::ideal::IdealProbe;
 use crate::oracle::{Touchability, touchability};
@@ -95,17 +95,7 @@ pub fn run_world(world: &World, settings: &RunSettings) -> RunOutput {
         },
         status: "error".to_string(),
         error: None,
-        contour_length_m: 0.0,
-        touchable_length_m: 0.0,
-        detected_length_m: 0.0,
-        coverage: 0.0,
-        w1_length_m: 0.0,
-        w2_length_m: 0.0,
-        w3_length_m: 0.0,
-        false_w3_m: 0.0,
-        unknown_left_m: 0.0,
-        shape_error_max_m: 0.0,
-        shape_error_mean_m: 0.0,
+        metrics: Metrics::default(),
         pushing_slide_m: 0.0,
         jam_events: 0,
         stick_slip_events: 0,
@@ -184,17 +174,7 @@ pub fn run_world(world: &World, settings: &RunSettings) -> RunOutput {
         "incomplete"
     }
     .to_string();
-    record.contour_length_m = m.contour_length_m;
-    record.touchable_length_m = m.touchable_length_m;
-    record.detected_length_m = m.detected_length_m;
-    record.coverage = m.coverage;
-    record.w1_length_m = m.w1_length_m;
-    record.w2_length_m = m.w2_length_m;
-    record.w3_length_m = m.w3_length_m;
-    record.false_w3_m = m.false_w3_m;
-    record.unknown_left_m = m.unknown_left_m;
-    record.shape_error_max_m = m.shape_error_max_m;
-    record.shape_error_mean_m = m.shape_error_mean_m;
+    record.metrics = m;
     record.pushing_slide_m = inst.pushing_slide_m;
     record.jam_events = inst.jam_events;
     record.stick_slip_events = inst.stick_slip_events;
