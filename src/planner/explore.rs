@@ -3,7 +3,7 @@
 //! is left, and the infinite-loop escape. Every run ends: budgets stop it as incomplete.
 
 use super::area::{Area, Destination, Posture};
-use super::regions::{initial_pass, swing_limits};
+use super::regions::{GRegion, InitialPass, g_region, initial_pass, swing_limits};
 use super::tracing::{FinalState, final_state, tracing_plan};
 use crate::geometry::{Segment, Vec2, angle_of, cross};
 use crate::probe::{MotionEnd, Probe, Sensors, TraceCommand, TraceControl, Turn};
@@ -226,10 +226,23 @@ impl Run<'_> {
             return;
         }
         let repeat = self.repeats(&area);
-        let Some(pass) = initial_pass(&area, lid) else {
-            self.out.w3.push([area.a, area.b]);
-            self.out.counters.w3_verdicts += 1;
-            return;
+        let pass = match (initial_pass(&area, lid), g_region(&area)) {
+            (Some(p), _) => p,
+            (None, GRegion::Segment) => {
+                // Area(G) = 0: no other way in (paper 4.2.1).
+                self.out.w3.push([area.a, area.b]);
+                self.out.counters.w3_verdicts += 1;
+                return;
+            }
+            (None, _) => {
+                // The lid misses G ∩ V (the postures leave it barely above the lid): aim at the
+                // middle of AB from the lid point nearest to it, and let the passes decide.
+                let mid = (area.a + area.b) * 0.5;
+                InitialPass {
+                    on_lid: lid.closest_point(mid),
+                    aim: mid,
+                }
+            }
         };
         // Theorem 1 aims at the middle of AB; if the pass only finds an end again, aim at the
         // quarter points along AB before calling the area non-reachable.
