@@ -523,8 +523,11 @@ impl Run<'_> {
                 max_distance_m: max_d,
             },
             &mut |s: &Sensors| {
-                let probe = Segment::new(s.joint_pos, s.joint_pos + s.probe_dir * l);
-                if probe.distance_to(fin) < eps {
+                // Case 1: the tip has reached P_fin. (The probe's side passing by P_fin is not
+                // enough: the stretch between the tip and P_fin would be claimed untouched.)
+                if s.tip()
+                    .is_some_and(|t| (s.point_at(t.s_m) - fin).norm() < eps)
+                {
                     why = Stop::Reached;
                     return TraceControl::Stop;
                 }
