@@ -246,17 +246,25 @@ impl Run<'_> {
         };
         // Theorem 1 aims at the middle of AB; if the pass only finds an end again, aim at the
         // quarter points along AB before calling the area non-reachable.
+        // Beyond Theorem 1's line, lines from other points of the lid towards AB's middle: a
+        // contact they find counts only if it lies beyond the chord (on Int(AB)).
+        let mid = (area.a + area.b) * 0.5;
+        let mut tries: Vec<(Vec2, Vec2, bool)> = vec![
+            (pass.on_lid, pass.aim, true),
+            (pass.on_lid, area.a + (area.b - area.a) * 0.25, true),
+            (pass.on_lid, area.a + (area.b - area.a) * 0.75, true),
+        ];
+        for f in [0.2, 0.5, 0.8] {
+            tries.push((lid.at(f), mid, false));
+        }
         let mut first = None;
-        for aim in [
-            pass.aim,
-            area.a + (area.b - area.a) * 0.25,
-            area.a + (area.b - area.a) * 0.75,
-        ] {
-            let dir = (aim - pass.on_lid).normalize();
+        for (on_lid, aim, theorem) in tries {
+            let dir = (aim - on_lid).normalize();
             let end_tol = 0.02 * self.eps;
-            if let Some(p) = self.pass(lid, pass.on_lid, dir)
+            if let Some(p) = self.pass(lid, on_lid, dir)
                 && (p.contact - area.a).norm() > end_tol
                 && (p.contact - area.b).norm() > end_tol
+                && (theorem || self.inside(&area, p.contact))
             {
                 first = Some(p);
                 break;
