@@ -6,16 +6,19 @@ mod common;
 use pullsense::config::Config;
 use pullsense::eval::{Backend, RunSettings, run_world};
 
-fn ideal(name: &str) -> pullsense::eval::RunOutput {
-    let w = common::hand_made(name);
+fn run_ideal(w: &pullsense::world::World) -> pullsense::eval::RunOutput {
     run_world(
-        &w,
+        w,
         &RunSettings {
             backend: Backend::Ideal,
             config: Config::default(),
             seed: 0,
         },
     )
+}
+
+fn ideal(name: &str) -> pullsense::eval::RunOutput {
+    run_ideal(&common::hand_made(name))
 }
 
 #[test]
@@ -47,14 +50,7 @@ fn open_pits_are_fully_traced_by_pulling() {
 fn every_hand_made_world_ends_with_a_scored_record() {
     for f in common::world_files() {
         let w = common::load(&f);
-        let out = run_world(
-            &w,
-            &RunSettings {
-                backend: Backend::Ideal,
-                config: Config::default(),
-                seed: 0,
-            },
-        );
+        let out = run_ideal(&w);
         let r = &out.record;
         assert!(
             r.status == "complete" || r.status == "incomplete",
@@ -114,14 +110,7 @@ fn the_tracing_cases_and_the_escape_occur_across_the_hand_made_worlds() {
     let mut total = pullsense::planner::explore::PlannerCounters::default();
     for f in common::world_files() {
         let w = common::load(&f);
-        let out = run_world(
-            &w,
-            &RunSettings {
-                backend: Backend::Ideal,
-                config: Config::default(),
-                seed: 0,
-            },
-        );
+        let out = run_ideal(&w);
         let c = out.exploration.expect("explored").counters;
         total.case1 += c.case1;
         total.case2_1 += c.case2_1;
