@@ -41,41 +41,46 @@ fn only_sim_imports_rapier() {
     }
 }
 
-#[test]
-fn the_probe_interface_sees_only_geometry() {
-    for (file, text) in sources(&common::root().join("src/probe")) {
+/// Panic if any code line under `dir` names one of `banned`.
+fn assert_names_none(dir: &str, banned: &[&str]) {
+    for (file, text) in sources(&common::root().join(dir)) {
         for l in code(&text) {
-            for banned in [
-                "crate::world",
-                "crate::oracle",
-                "crate::sim",
-                "crate::config",
-                "rapier2d",
-                "World",
-            ] {
-                assert!(!l.contains(banned), "{file} names {banned}: {l}");
+            for b in banned {
+                assert!(!l.contains(b), "{file} names {b}: {l}");
             }
         }
     }
 }
 
 #[test]
+fn the_probe_interface_sees_only_geometry() {
+    assert_names_none(
+        "src/probe",
+        &[
+            "crate::world",
+            "crate::oracle",
+            "crate::sim",
+            "crate::config",
+            "rapier2d",
+            "World",
+        ],
+    );
+}
+
+#[test]
 fn the_planner_sees_only_the_probe_interface() {
-    for (file, text) in sources(&common::root().join("src/planner")) {
-        for l in code(&text) {
-            for banned in [
-                "crate::world",
-                "crate::oracle",
-                "crate::sim",
-                "crate::ideal",
-                "crate::config",
-                "rapier2d",
-                "World",
-            ] {
-                assert!(!l.contains(banned), "{file} names {banned}: {l}");
-            }
-        }
-    }
+    assert_names_none(
+        "src/planner",
+        &[
+            "crate::world",
+            "crate::oracle",
+            "crate::sim",
+            "crate::ideal",
+            "crate::config",
+            "rapier2d",
+            "World",
+        ],
+    );
 }
 
 #[test]

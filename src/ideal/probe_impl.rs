@@ -2,7 +2,7 @@
 
 use super::World;
 use super::contact::{Hit, Solid, TOUCH_M};
-use crate::geometry::{Vec2, unit, wrap_pi};
+use crate::geometry::{Vec2, unit};
 use crate::probe::{
     ArmGeometry, MotionEnd, MotionOutcome, Probe, RotationFreedom, Sensors, TactileContact,
     TraceCommand, TraceControl, Turn,
@@ -101,22 +101,12 @@ impl IdealProbe {
 
     /// Recompute the sensors at the current pose; `torque` is the end joint's commanded torque.
     fn refresh(&mut self, torque: f64, joint_vel: Vec2) -> Result<(), RigError> {
-        let sign = [1.0, -1.0]
-            .into_iter()
-            .filter_map(|s| self.arm.inverse(self.joint, s).map(|q| (s, q)))
-            .max_by(|a, b| {
-                self.arm
-                    .elbow([a.1[0], a.1[1], 0.0])
-                    .y
-                    .total_cmp(&self.arm.elbow([b.1[0], b.1[1], 0.0]).y)
-            });
-        let Some((_, q)) = sign else {
+        let Some(q) = self.arm.inverse_elbow_up(self.joint, self.angle) else {
             return Err(RigError::Unreachable {
                 x: self.joint.x,
                 y: self.joint.y,
             });
         };
-        let q3 = wrap_pi(self.angle - q[0] - q[1]);
         let hits = self.solid.contacts(self.joint, self.tip());
         let contacts: Vec<TactileContact> = hits
             .iter()
@@ -128,7 +118,7 @@ impl IdealProbe {
             .collect();
         self.sensors = Sensors {
             time_s: self.time_s,
-            joint_angles: [q[0], q[1], q3],
+            joint_angles: q,
             joint_speeds: [0.0; 3],
             // Quasi-static: in contact, the environment balances the commanded torque.
             end_torque_nm: if contacts.is_empty() { 0.0 } else { -torque },

@@ -524,7 +524,7 @@ impl Run<'_> {
         let mut why = Stop::None;
         let jump_tol = 4.0 * eps;
         let max_d = 3.0 * ((area.a - area.b).norm() + l);
-        let out = self.probe.trace(
+        self.probe.trace(
             TraceCommand {
                 direction: v,
                 torque_sign,
@@ -630,7 +630,6 @@ impl Run<'_> {
             Stop::None => {
                 // The motion ended by itself: blocked (Case 4) or out of distance/time.
                 self.out.counters.case4 += 1;
-                let _ = out;
                 self.push_area(Area::register(dest, last, fin_posture), stack);
             }
         }

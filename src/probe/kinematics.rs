@@ -82,6 +82,20 @@ impl ArmGeometry {
     pub fn probe_dir(&self, q: [f64; 3]) -> Vec2 {
         unit(self.link_angles(q)[2])
     }
+    /// Joint angles that put the end joint at `p` with the probe at absolute `angle`, choosing the
+    /// elbow that stands higher (away from the world below). `None` if out of reach.
+    pub fn inverse_elbow_up(&self, p: Vec2, angle: f64) -> Option<[f64; 3]> {
+        let q = [1.0, -1.0]
+            .into_iter()
+            .filter_map(|s| self.inverse(p, s))
+            .max_by(|a, b| {
+                self.elbow([a[0], a[1], 0.0])
+                    .y
+                    .total_cmp(&self.elbow([b[0], b[1], 0.0]).y)
+            })?;
+        Some([q[0], q[1], crate::geometry::wrap_pi(angle - q[0] - q[1])])
+    }
+
     /// Joint angles (shoulder, elbow) that put the end joint at `p`, elbow on the side `elbow_sign`
     /// (+1: elbow counter-clockwise of the base→joint line). `None` if out of reach.
     pub fn inverse(&self, p: Vec2, elbow_sign: f64) -> Option<[f64; 2]> {

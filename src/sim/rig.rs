@@ -11,6 +11,7 @@ use crate::probe::{ArmGeometry, Face, Sensors, TactileContact};
 use crate::world::World;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use rapier2d::prelude::Vector;
 use thiserror::Error;
 
 /// Why a rig could not be built.
@@ -122,19 +123,11 @@ impl Rig {
     }
 
     fn ik(arm: &ArmGeometry, joint: Vec2, angle: f64) -> Result<[f64; 3], RigError> {
-        // Elbow on the far side from the world (up), whichever sign that is here.
-        let pick = [1.0, -1.0]
-            .iter()
-            .filter_map(|&s| arm.inverse(joint, s))
-            .max_by(|p, q| {
-                let e = |a: &[f64; 2]| arm.elbow([a[0], a[1], 0.0]).y;
-                e(p).total_cmp(&e(q))
-            })
+        arm.inverse_elbow_up(joint, angle)
             .ok_or(RigError::Unreachable {
                 x: joint.x,
                 y: joint.y,
-            })?;
-        Ok([pick[0], pick[1], wrap_pi(angle - pick[0] - pick[1])])
+            })
     }
 
     /// Put the end joint at `joint` with the probe at absolute `angle` at rest (a reset: the only
@@ -369,5 +362,3 @@ impl Rig {
         };
     }
 }
-
-use rapier2d::prelude::Vector;
