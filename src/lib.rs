@@ -5,6 +5,7 @@
 //! [`render`] and [`config`]; the binary's CLI sits on top and is the only code that touches files.
 #![warn(missing_docs)]
 
+pub mod batch;
 pub mod config;
 pub mod eval;
 pub mod geometry;

@@ -84,6 +84,20 @@ fn the_planner_sees_only_the_probe_interface() {
 }
 
 #[test]
+fn batches_drive_runs_only_through_eval() {
+    assert_names_none(
+        "src/batch",
+        &[
+            "crate::sim",
+            "crate::ideal",
+            "crate::planner",
+            "crate::oracle",
+            "rapier2d",
+        ],
+    );
+}
+
+#[test]
 fn only_the_cli_touches_files() {
     for (file, text) in sources(&common::root().join("src")) {
         if file.contains("/src/cli/") {

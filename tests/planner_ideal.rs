@@ -12,7 +12,7 @@ fn run_ideal(w: &pullsense::world::World) -> pullsense::eval::RunOutput {
         &RunSettings {
             backend: Backend::Ideal,
             config: Config::default(),
-            seed: 0,
+            ..Default::default()
         },
     )
 }

@@ -3,10 +3,15 @@
 //! Exit codes: 0 success, 1 a command failed, 2 bad input (a malformed world or config, an
 //! impossible parameter). Errors print as one line on stderr.
 
+mod batch_cmd;
 mod io;
+mod overrides;
+mod results_file;
 mod rig_cmd;
 mod run_cmd;
+mod sweep_cmd;
 mod world_cmd;
+mod world_spec;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -31,6 +36,10 @@ enum Command {
     World(world_cmd::WorldCommand),
     /// Explore one world with the pulling-motion planner and score it against the oracle.
     Run(run_cmd::RunArgs),
+    /// Run many worlds in parallel and summarise: success rate, coverage, errors, friction events.
+    Batch(batch_cmd::BatchArgs),
+    /// Sweep friction × reference torque over worlds: CSV, plot, and the recommended tau0 band.
+    Sweep(sweep_cmd::SweepArgs),
     /// Look at the physics rig on a world.
     #[command(subcommand)]
     Rig(rig_cmd::RigCommand),
@@ -70,6 +79,8 @@ fn run(cli: Cli) -> anyhow::Result<i32> {
         Command::World(cmd) => world_cmd::run(cmd, &config),
         Command::Rig(cmd) => rig_cmd::run(cmd, &config),
         Command::Run(args) => run_cmd::run(args, &config),
+        Command::Batch(args) => batch_cmd::run(args, &config),
+        Command::Sweep(args) => sweep_cmd::run(args, &config),
         Command::Config => {
             print!("{}", pullsense::config::DEFAULT_CONFIG_TOML);
             Ok(0)

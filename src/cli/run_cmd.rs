@@ -1,9 +1,10 @@
 //! `pullsense run`: explore one world and report.
 
-use super::io::{bad, load_world, write_text};
+use super::io::{load_world, write_text};
+use super::overrides::FrictionArgs;
 use clap::Args;
 use pullsense::config::Config;
-use pullsense::eval::{Backend, RunSettings, run_world};
+use pullsense::eval::{Backend, RunSettings, Strategy, run_world};
 use pullsense::render::render_exploration;
 use std::path::PathBuf;
 
@@ -14,15 +15,11 @@ pub struct RunArgs {
     /// Probe backend: ideal (exact geometry) or physics (the rapier rig).
     #[arg(long, default_value = "physics")]
     backend: Backend,
-    /// Static friction (overrides the config).
-    #[arg(long)]
-    mu_s: Option<f64>,
-    /// Kinetic friction (overrides the config).
-    #[arg(long)]
-    mu_k: Option<f64>,
-    /// Reference torque tau0, N·m (overrides the config).
-    #[arg(long)]
-    tau0: Option<f64>,
+    /// Planner: pulling (Kaneko–Tsuji) or naive (the pushing baseline of Fig. 2(a)).
+    #[arg(long, default_value = "pulling")]
+    strategy: Strategy,
+    #[command(flatten)]
+    friction: FrictionArgs,
     /// Write the run record as JSON.
     #[arg(long)]
     json: Option<PathBuf>,
@@ -35,30 +32,11 @@ pub struct RunArgs {
 }
 
 pub fn run(args: RunArgs, config: &Config) -> anyhow::Result<i32> {
-    let mut config = config.clone();
-    if let Some(v) = args.mu_s {
-        config.rig.mu_s = v;
-        if args.mu_k.is_none() {
-            config.rig.mu_k = config.rig.mu_k.min(v);
-        }
-    }
-    if let Some(v) = args.mu_k {
-        config.rig.mu_k = v;
-    }
-    if let Some(v) = args.tau0 {
-        config.rig.tau0_nm = v;
-    }
-    config.validate().map_err(|e| {
-        bad(format!(
-            "command line: {}",
-            e.replace("rig.mu_s", "--mu-s")
-                .replace("rig.mu_k", "--mu-k")
-                .replace("rig.tau0_nm", "--tau0")
-        ))
-    })?;
+    let config = args.friction.apply(config)?;
     let world = load_world(&args.file)?;
     let settings = RunSettings {
         backend: args.backend,
+        strategy: args.strategy,
         config: config.clone(),
         seed: args.seed,
     };
@@ -87,13 +65,14 @@ pub fn run(args: RunArgs, config: &Config) -> anyhow::Result<i32> {
         r.metrics.unknown_left_m
     );
     println!(
-        "  {} insertions, {} swings, {} traces, {} escapes, {} areas; pushing slide {:.2} mm, {} jams, {} stick-slip",
+        "  {} insertions, {} swings, {} traces, {} escapes, {} areas; pushing slide {:.2} mm (insertions {:.2} mm), {} jams, {} stick-slip",
         r.insertions,
         r.swings,
         r.traces,
         r.escapes,
         r.areas_registered,
         r.pushing_slide_m * 1e3,
+        r.approach_slide_m * 1e3,
         r.jam_events,
         r.stick_slip_events
     );

@@ -4,8 +4,10 @@
 //! `pullsense config`); `--config FILE` replaces any subset of it.
 
 mod probe;
+mod success;
 
 pub use probe::ProbeConfig;
+pub use success::SuccessCriteria;
 
 use crate::oracle::OracleConfig;
 use crate::planner::explore::PlannerConfig;
@@ -26,6 +28,8 @@ pub struct Config {
     pub planner: PlannerConfig,
     /// The touchability oracle's resolution.
     pub oracle: OracleConfig,
+    /// What a successful run is (batch summaries and sweeps).
+    pub success: SuccessCriteria,
 }
 
 /// A configuration that failed to load: the file, the field and the rule.
@@ -62,6 +66,7 @@ impl Config {
     /// Check every field against its rule; the message names the field.
     pub fn validate(&self) -> Result<(), String> {
         self.rig.validate()?;
+        self.success.validate()?;
         let o = &self.oracle;
         if !(o.spacing_m > 0.0 && o.spacing_m <= 0.01) {
             return Err(format!(

@@ -1,6 +1,7 @@
 //! The run record: one line of `--json` output and of batch files (field names are a promise).
 
 use super::Metrics;
+use crate::config::SuccessCriteria;
 use serde::{Deserialize, Serialize};
 
 /// One run, as written by `pullsense run --json`.
@@ -10,7 +11,7 @@ pub struct RunRecord {
     pub world: String,
     /// `ideal` or `physics`.
     pub backend: String,
-    /// `pulling`.
+    /// `pulling` or `naive`.
     pub strategy: String,
     /// Seed (sensor noise).
     pub seed: u64,
@@ -31,8 +32,10 @@ pub struct RunRecord {
     /// The scores against the oracle (`contour_length_m` … `shape_error_mean_m`, flattened).
     #[serde(flatten)]
     pub metrics: Metrics,
-    /// Tip slide while pushing, metres.
+    /// Tip slide while pushing along the surface (outside insertions), metres.
     pub pushing_slide_m: f64,
+    /// Tip slide while pushing during insertions (the approach and its preload), metres.
+    pub approach_slide_m: f64,
     /// Jam episodes.
     pub jam_events: u64,
     /// Stick-slip cycles.
@@ -55,4 +58,18 @@ pub struct RunRecord {
     pub steps: u64,
     /// Wall time, seconds.
     pub wall_time_s: f64,
+}
+
+impl RunRecord {
+    /// Whether this run meets `c` (every criterion).
+    pub fn succeeded(&self, c: &SuccessCriteria) -> bool {
+        let m = &self.metrics;
+        let touchable = m.touchable_length_m.max(f64::MIN_POSITIVE);
+        (!c.require_complete || self.status == "complete")
+            && matches!(self.status.as_str(), "complete" | "incomplete")
+            && m.coverage >= c.min_coverage
+            && m.shape_error_max_m <= c.max_shape_error_m
+            && m.false_w3_m / touchable <= c.max_false_w3_frac
+            && self.pushing_slide_m <= c.max_pushing_slide_m
+    }
 }

@@ -5,6 +5,7 @@ use crate::config::Config;
 use crate::ideal::IdealProbe;
 use crate::oracle::{Touchability, touchability};
 use crate::planner::explore::{Exploration, Status, explore};
+use crate::planner::naive::explore_naive;
 use crate::probe::{Probe, Sensors};
 use crate::sim::Rig;
 use crate::world::World;
@@ -43,11 +44,47 @@ impl std::str::FromStr for Backend {
     }
 }
 
+/// Which planner drives the probe.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Strategy {
+    /// The pulling-motion algorithm of Kaneko & Tsuji.
+    #[default]
+    Pulling,
+    /// The pushing baseline of the paper's Fig. 2(a): insert at the lid's middle, trace both ways.
+    Naive,
+}
+
+impl Strategy {
+    /// The name in records.
+    pub fn name(self) -> &'static str {
+        match self {
+            Strategy::Pulling => "pulling",
+            Strategy::Naive => "naive",
+        }
+    }
+}
+
+impl std::str::FromStr for Strategy {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "pulling" => Ok(Strategy::Pulling),
+            "naive" => Ok(Strategy::Naive),
+            _ => Err(format!(
+                "unknown strategy `{s}` (expected pulling or naive)"
+            )),
+        }
+    }
+}
+
 /// What to run.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct RunSettings {
     /// The backend.
     pub backend: Backend,
+    /// The planner.
+    pub strategy: Strategy,
     /// The whole configuration (rig, planner, oracle).
     pub config: Config,
     /// Seed of the sensor noise.
@@ -82,7 +119,7 @@ pub fn run_world(world: &World, settings: &RunSettings) -> RunOutput {
     let mut record = RunRecord {
         world: world.name().to_string(),
         backend: settings.backend.name().to_string(),
-        strategy: "pulling".to_string(),
+        strategy: settings.strategy.name().to_string(),
         seed: settings.seed,
         mu_s: rig_cfg.mu_s,
         mu_k: rig_cfg.mu_k,
@@ -97,6 +134,7 @@ pub fn run_world(world: &World, settings: &RunSettings) -> RunOutput {
         error: None,
         metrics: Metrics::default(),
         pushing_slide_m: 0.0,
+        approach_slide_m: 0.0,
         jam_events: 0,
         stick_slip_events: 0,
         max_penetration_m: 0.0,
@@ -110,11 +148,17 @@ pub fn run_world(world: &World, settings: &RunSettings) -> RunOutput {
         wall_time_s: 0.0,
     };
     let lids: Vec<_> = world.lids().iter().map(|&l| world.lid_points(l)).collect();
+    let plan = |probe: &mut dyn Probe| match settings.strategy {
+        Strategy::Pulling => explore(probe, &lids, world.eps(), &cfg.planner),
+        Strategy::Naive => {
+            explore_naive(probe, &lids, world.eps(), cfg.planner.approach_clearance_m)
+        }
+    };
     let result =
         std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match settings.backend {
             Backend::Physics => {
                 let mut rig = Rig::new(world, &rig_cfg).map_err(|e| e.to_string())?;
-                let exp = explore(&mut rig, &lids, world.eps(), &cfg.planner);
+                let exp = plan(&mut rig);
                 let ok = finite(Probe::sensors(&rig));
                 Ok((
                     exp,
@@ -127,7 +171,7 @@ pub fn run_world(world: &World, settings: &RunSettings) -> RunOutput {
             }
             Backend::Ideal => {
                 let mut p = IdealProbe::new(world, &rig_cfg).map_err(|e| e.to_string())?;
-                let exp = explore(&mut p, &lids, world.eps(), &cfg.planner);
+                let exp = plan(&mut p);
                 Ok((
                     exp,
                     *p.arm(),
@@ -176,6 +220,7 @@ pub fn run_world(world: &World, settings: &RunSettings) -> RunOutput {
     .to_string();
     record.metrics = m;
     record.pushing_slide_m = inst.pushing_slide_m;
+    record.approach_slide_m = inst.approach_slide_m;
     record.jam_events = inst.jam_events;
     record.stick_slip_events = inst.stick_slip_events;
     record.max_penetration_m = inst.max_penetration_m;

@@ -114,6 +114,9 @@ pub struct Exploration {
 /// Smallest sine of the angle between an insertion line and the lid for a pass to be tried.
 const MIN_PASS_DIVE: f64 = 0.1;
 
+/// Further insertions of a pass whose first touch did not last.
+const PASS_REINSERTS: usize = 2;
+
 /// Most Case 2-1 continuations of one tracing motion.
 const MAX_CONTINUATIONS: usize = 50;
 
@@ -257,8 +260,20 @@ impl Run<'_> {
         for f in [0.2, 0.5, 0.8] {
             tries.push((lid.at(f), mid, false));
         }
+        // Last, straight in from two lid points (what a lid's own area needs when its middle
+        // pass fails: its quarter and middle aims lie on the lid itself).
+        let down = {
+            let d = (lid.b - lid.a).normalize();
+            Vec2::new(d.y, -d.x)
+        };
+        for f in [0.35, 0.65] {
+            tries.push((lid.at(f), lid.at(f) + down, false));
+        }
         let mut first = None;
         for (on_lid, aim, theorem) in tries {
+            if (aim - on_lid).norm() < 1e-9 {
+                continue;
+            }
             let dir = (aim - on_lid).normalize();
             let end_tol = 0.02 * self.eps;
             if let Some(p) = self.pass(lid, on_lid, dir)
@@ -358,9 +373,18 @@ impl Run<'_> {
         if !self.go_to(lid, joint, angle_of(dir)) {
             return None;
         }
-        let ins = self.probe.insert(2.0 * l);
+        let mut ins = self.probe.insert(2.0 * l);
         self.out.counters.insertions += 1;
         self.note();
+        // A touch that did not last (the tip grazed an edge and slipped off): go on inserting.
+        for _ in 0..PASS_REINSERTS {
+            if ins.end != MotionEnd::Contact || self.probe.sensors().in_contact() {
+                break;
+            }
+            ins = self.probe.insert(2.0 * l);
+            self.out.counters.insertions += 1;
+            self.note();
+        }
         if ins.end != MotionEnd::Contact {
             return None;
         }

@@ -13,5 +13,6 @@
 
 pub mod area;
 pub mod explore;
+pub mod naive;
 pub mod regions;
 pub mod tracing;

@@ -7,8 +7,17 @@ use serde::{Deserialize, Serialize};
 ///
 /// Definitions (evaluated every step):
 /// - `pushing_slide_m`: distance the tip contact point moved between consecutive steps that both
-///   had a tip contact, summed over steps in which the end joint's velocity had a component of more
-///   than 1 mm/s along the probe axis (towards the tip): sliding while pushing.
+///   had a tip contact, summed over the steps in which the arm pushed the probe towards its tip:
+///   the end joint's velocity had a component of more than 1 mm/s along the probe axis towards
+///   the tip, the joint's set point was driving it that way (moving towards the tip, or more than
+///   0.1 mm ahead of the joint along the axis), and the tip pressed with at least the tactile
+///   threshold force (`contact_threshold_n`). Sliding while pushing; a grazing touch below the
+///   threshold carries no friction worth the name, and a held joint's jitter is not a push.
+///   Counted outside insertions only: the pushing of the paper's Fig. 1, a probe driven along
+///   the surface with its tip ahead of the joint.
+/// - `approach_slide_m`: the same slide, during insertions (the approach along the probe axis
+///   and its preload). A tip that meets a face at more than the friction angle from its normal
+///   slides under any axial force, so this measures the insertion geometry, not the tracing.
 /// - `jam_events`: episodes in which the end-joint set point moved, the probe was in contact, and
 ///   for longer than `jam_time_s` either the end joint advanced along the set-point velocity at
 ///   less than 20% of its speed or the tip it dragged slid at less than 20% of it (stuck).
@@ -19,8 +28,10 @@ use serde::{Deserialize, Serialize};
 /// - `sim_time_s`, `steps`: simulated time and physics steps.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Instruments {
-    /// Tip slide while pushing, metres.
+    /// Tip slide while pushing along the surface (outside insertions), metres.
     pub pushing_slide_m: f64,
+    /// Tip slide while pushing during insertions, metres.
+    pub approach_slide_m: f64,
     /// Jam episodes.
     pub jam_events: u64,
     /// Stick-slip cycles.
@@ -45,11 +56,20 @@ pub(crate) struct InstrumentState {
     stuck: bool,
 }
 
+/// Joint speed towards the tip above which the arm counts as pushing, m/s.
+const PUSH_SPEED_MPS: f64 = 1e-3;
+/// Set-point lead along the probe axis above which the arm counts as pushing, metres.
+const PUSH_LEAD_M: f64 = 1e-4;
+
 /// One step's observations for the instruments.
 pub(crate) struct StepObservation {
     pub dt: f64,
     pub tip_point: Option<Vec2>,
     pub tip_tangential_speed: f64,
+    pub tip_force_n: f64,
+    pub contact_threshold_n: f64,
+    /// How far the set point is ahead of the joint along the probe axis, metres.
+    pub cmd_lead: f64,
     pub in_contact: bool,
     pub joint_vel: Vec2,
     pub probe_dir: Vec2,
@@ -57,6 +77,8 @@ pub(crate) struct StepObservation {
     pub penetration: f64,
     pub slip_threshold: f64,
     pub jam_time_s: f64,
+    /// The step belongs to an insertion.
+    pub approach: bool,
 }
 
 impl InstrumentState {
@@ -66,9 +88,15 @@ impl InstrumentState {
         c.sim_time_s += o.dt;
         c.max_penetration_m = c.max_penetration_m.max(o.penetration);
         if let (Some(now), Some(before)) = (o.tip_point, self.prev_tip)
-            && o.joint_vel.dot(&o.probe_dir) > 1e-3
+            && o.joint_vel.dot(&o.probe_dir) > PUSH_SPEED_MPS
+            && (o.cmd_vel.dot(&o.probe_dir) > PUSH_SPEED_MPS || o.cmd_lead > PUSH_LEAD_M)
+            && o.tip_force_n >= o.contact_threshold_n
         {
-            c.pushing_slide_m += (now - before).norm();
+            if o.approach {
+                c.approach_slide_m += (now - before).norm();
+            } else {
+                c.pushing_slide_m += (now - before).norm();
+            }
         }
         self.prev_tip = o.tip_point;
 

@@ -17,8 +17,31 @@ const SETTLE_S: f64 = 0.5;
 const RELEASE_ANGLE_RAD: f64 = 0.02;
 /// Angle error at which a swing counts as blocked, radians.
 const BLOCK_ANGLE_RAD: f64 = 0.15;
+/// Longest an insertion's preload waits, beyond its own time, for the touch to hold, seconds.
+const PRELOAD_SETTLE_S: f64 = 0.3;
+/// Steps in a row the touch must hold to end the preload.
+const PRELOAD_STEADY_STEPS: usize = 10;
 
 impl Rig {
+    /// [`Probe::insert`]'s motion (its steps count as an approach for the instruments).
+    fn insert_along_axis(&mut self, max_distance_m: f64) -> MotionOutcome {
+        let s0 = Rig::sensors(self).clone();
+        let (dir, angle) = (s0.probe_dir, s0.probe_angle());
+        let speed = self.config().insert_speed_mps;
+        let (end, travelled) =
+            self.linear(dir, speed, max_distance_m, EndGoal::Angle(angle), |s, _| {
+                s.in_contact().then_some(MotionEnd::Contact)
+            });
+        if end == MotionEnd::Contact {
+            // Stop the set point just past where the joint is, so the tip rests on what it
+            // touched with the preload force.
+            self.preload(dir, angle, 0.02);
+        } else {
+            self.hold(0.01);
+        }
+        self.outcome(end, travelled)
+    }
+
     fn dt(&self) -> f64 {
         self.config().dt_s
     }
@@ -44,17 +67,29 @@ impl Rig {
         }
     }
 
-    /// Hold the set point `preload_n / kp` beyond the joint along `dir` for `seconds`.
+    /// Hold the set point `preload_n / kp` beyond the joint along `dir` for `seconds`, and on
+    /// (up to [`PRELOAD_SETTLE_S`]) until the touch has held for [`PRELOAD_STEADY_STEPS`] steps:
+    /// a tip that meets a steep face knocks the arm back, and the drive needs a while to bring
+    /// it in again.
     fn preload(&mut self, dir: Vec2, angle: f64, seconds: f64) {
-        let p = self.sensors().joint_pos
-            + dir * (self.config().contact_preload_n / self.config().gains().kp_n_per_m);
         let cmd = Command {
-            target: p,
+            target: self.sensors().joint_pos
+                + dir * (self.config().contact_preload_n / self.config().gains().kp_n_per_m),
             target_vel: Vec2::zeros(),
             end: EndGoal::Angle(angle),
         };
-        for _ in 0..self.steps_for(seconds) {
-            self.step(cmd);
+        let base = self.steps_for(seconds);
+        let most = base + self.steps_for(PRELOAD_SETTLE_S);
+        let mut steady = 0;
+        for k in 0..most {
+            steady = if self.step(cmd).in_contact() {
+                steady + 1
+            } else {
+                0
+            };
+            if k + 1 >= base && steady >= PRELOAD_STEADY_STEPS {
+                break;
+            }
         }
     }
 
@@ -163,21 +198,10 @@ impl Probe for Rig {
     }
 
     fn insert(&mut self, max_distance_m: f64) -> MotionOutcome {
-        let s0 = Rig::sensors(self).clone();
-        let (dir, angle) = (s0.probe_dir, s0.probe_angle());
-        let speed = self.config().insert_speed_mps;
-        let (end, travelled) =
-            self.linear(dir, speed, max_distance_m, EndGoal::Angle(angle), |s, _| {
-                s.in_contact().then_some(MotionEnd::Contact)
-            });
-        if end == MotionEnd::Contact {
-            // Stop the set point just past where the joint is, so the tip rests on what it
-            // touched with the preload force.
-            self.preload(dir, angle, 0.02);
-        } else {
-            self.hold(0.01);
-        }
-        self.outcome(end, travelled)
+        self.approach = true;
+        let out = self.insert_along_axis(max_distance_m);
+        self.approach = false;
+        out
     }
 
     fn swing(&mut self, turn: Turn, max_angle_rad: f64) -> MotionOutcome {

@@ -70,6 +70,8 @@ pub struct Rig {
     sensors: Sensors,
     contacts: Vec<RigContact>,
     inst: InstrumentState,
+    /// Steps now belong to an insertion (for the instruments).
+    pub(crate) approach: bool,
     rng: ChaCha8Rng,
     cmd: Command,
     torques: [f64; 3],
@@ -112,6 +114,7 @@ impl Rig {
             sensors: Sensors::default(),
             contacts: Vec::new(),
             inst: InstrumentState::default(),
+            approach: false,
             rng: ChaCha8Rng::seed_from_u64(cfg.noise_seed),
             cmd,
             torques: [0.0; 3],
@@ -240,6 +243,9 @@ impl Rig {
             dt: self.cfg.dt_s,
             tip_point: tip.map(|c| c.point),
             tip_tangential_speed: tip.map(|c| c.slip_mps).unwrap_or(0.0),
+            tip_force_n: tip.map(|c| c.normal_force_n).unwrap_or(0.0),
+            contact_threshold_n: self.cfg.contact_threshold_n,
+            cmd_lead: (cmd.target - self.sensors.joint_pos).dot(&self.sensors.probe_dir),
             in_contact: !self.contacts.is_empty(),
             joint_vel: self.sensors.joint_vel,
             probe_dir: self.sensors.probe_dir,
@@ -251,6 +257,7 @@ impl Rig {
                 .fold(0.0, f64::max),
             slip_threshold: self.cfg.slip_threshold_mps,
             jam_time_s: self.cfg.jam_time_s,
+            approach: self.approach,
         };
         self.inst.observe(&obs);
         &self.sensors

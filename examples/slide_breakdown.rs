@@ -1,0 +1,111 @@
+//! Where a physics run's pushing slide and jams come from: the planner drives the rig through a
+//! wrapper that charges each primitive with the instrument increments it caused.
+//!
+//! `cargo run --release --example slide_breakdown -- WORLD.toml [random:SEED]`
+
+use pullsense::config::Config;
+use pullsense::geometry::Vec2;
+use pullsense::planner::explore::explore;
+use pullsense::probe::{
+    ArmGeometry, MotionOutcome, Probe, RotationFreedom, Sensors, TraceCommand, TraceControl, Turn,
+};
+use pullsense::sim::Rig;
+use pullsense::world::{Family, World, generate};
+use std::collections::BTreeMap;
+
+struct Charged {
+    rig: Rig,
+    by: BTreeMap<&'static str, (u64, f64, u64)>,
+}
+
+impl Charged {
+    fn charge<T: std::fmt::Debug>(
+        &mut self,
+        name: &'static str,
+        f: impl FnOnce(&mut Rig) -> T,
+    ) -> T {
+        let before = self.rig.instruments();
+        let out = f(&mut self.rig);
+        if std::env::var_os("VERBOSE").is_some() {
+            let s = Probe::sensors(&self.rig);
+            let brief = format!("{out:?}");
+            println!(
+                "{name:<17} joint ({:.4}, {:.4}) angle {:.3} contacts {:?} -> {}",
+                s.joint_pos.x,
+                s.joint_pos.y,
+                s.probe_angle(),
+                s.contacts
+                    .iter()
+                    .map(|c| (c.face, (c.s_m * 1e3).round() / 1e3))
+                    .collect::<Vec<_>>(),
+                brief.split(", sensors").next().unwrap_or("")
+            );
+        }
+        let after = self.rig.instruments();
+        let e = self.by.entry(name).or_default();
+        e.0 += 1;
+        e.1 += after.pushing_slide_m - before.pushing_slide_m;
+        e.2 += after.jam_events - before.jam_events;
+        out
+    }
+}
+
+impl Probe for Charged {
+    fn arm(&self) -> &ArmGeometry {
+        Probe::arm(&self.rig)
+    }
+    fn sensors(&self) -> &Sensors {
+        Probe::sensors(&self.rig)
+    }
+    fn insert(&mut self, d: f64) -> MotionOutcome {
+        self.charge("insert", |r| r.insert(d))
+    }
+    fn swing(&mut self, t: Turn, a: f64) -> MotionOutcome {
+        self.charge("swing", |r| r.swing(t, a))
+    }
+    fn rotate_by(&mut self, a: f64) -> MotionOutcome {
+        self.charge("rotate_by", |r| r.rotate_by(a))
+    }
+    fn rotation_freedom(&mut self) -> RotationFreedom {
+        self.charge("rotation_freedom", |r| r.rotation_freedom())
+    }
+    fn trace(
+        &mut self,
+        cmd: TraceCommand,
+        stop: &mut dyn FnMut(&Sensors) -> TraceControl,
+    ) -> MotionOutcome {
+        self.charge("trace", |r| r.trace(cmd, stop))
+    }
+    fn move_free(&mut self, retract: f64, joint: Vec2, angle: f64) -> MotionOutcome {
+        if std::env::var_os("VERBOSE").is_some() {
+            println!(
+                "  move_free to ({:.4}, {:.4}) angle {:.3} retract {:.4}",
+                joint.x, joint.y, angle, retract
+            );
+        }
+        self.charge("move_free", |r| r.move_free(retract, joint, angle))
+    }
+}
+
+fn main() {
+    let arg = std::env::args().nth(1).expect("WORLD.toml or random:SEED");
+    let world = match arg.strip_prefix("random:") {
+        Some(seed) => World::from_file(&generate(seed.parse().unwrap(), Family::Mixed)).unwrap(),
+        None => World::from_toml_bytes(&std::fs::read(&arg).unwrap(), &arg).unwrap(),
+    };
+    let cfg = Config::default();
+    let rig = Rig::new(&world, &cfg.rig).unwrap();
+    let mut p = Charged {
+        rig,
+        by: BTreeMap::new(),
+    };
+    let lids: Vec<_> = world.lids().iter().map(|&l| world.lid_points(l)).collect();
+    let exp = explore(&mut p, &lids, world.eps(), &cfg.planner);
+    println!("{}: {:?}", world.name(), exp.status);
+    for (k, (n, slide, jams)) in &p.by {
+        println!(
+            "  {k:<18} {n:>5} calls  slide {:>8.2} mm  jams {jams}",
+            slide * 1e3
+        );
+    }
+}

@@ -1,0 +1,27 @@
+//! One job of a batch (a world with its settings) and the record it leaves.
+
+use crate::eval::{RunRecord, RunSettings};
+use crate::world::World;
+use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+
+/// One run to do: its place in the batch, the world and the settings.
+#[derive(Debug, Clone)]
+pub struct BatchJob {
+    /// Position in the batch; records are sorted by it.
+    pub index: u64,
+    /// The world.
+    pub world: Arc<World>,
+    /// Backend, strategy, configuration and seed.
+    pub settings: RunSettings,
+}
+
+/// One line of a batch file: the `pullsense run --json` record plus its `index`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BatchRecord {
+    /// Position in the batch.
+    pub index: u64,
+    /// The run record (flattened: its fields sit beside `index`).
+    #[serde(flatten)]
+    pub run: RunRecord,
+}

@@ -1,0 +1,20 @@
+//! Evaluation at scale: many runs in parallel, their summary, and parameter sweeps.
+//!
+//! The library side is file-free: jobs come in as worlds and settings, finished records go out
+//! through a callback as each run ends (the CLI writes them to JSON lines and reads them back to
+//! resume). Runs are independent and each is deterministic, so the records do not depend on the
+//! thread count (wall time aside).
+
+mod job;
+mod runner;
+mod spec;
+mod stats;
+mod summary;
+mod sweep;
+
+pub use job::{BatchJob, BatchRecord};
+pub use runner::run_batch;
+pub use spec::{RandomSpec, random_worlds};
+pub use stats::{percentile, wilson_interval};
+pub use summary::Summary;
+pub use sweep::{Band, GridPoint, SweepRow, parse_list, recommend_bands, sweep_rows};

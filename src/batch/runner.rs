@@ -1,0 +1,35 @@
+//! Runs a batch's jobs on a rayon pool, handing each record out as soon as its run ends.
+
+use super::{BatchJob, BatchRecord};
+use crate::eval::run_world;
+use rayon::prelude::*;
+
+/// Run every job whose index `skip` does not claim, on `threads` threads (0 = all cores), calling
+/// `sink` with each record as its run finishes (in completion order, from any thread).
+///
+/// Each run is single-threaded and deterministic, so the records are the same for any thread
+/// count. A run that panics or fails becomes a record with its status; the batch carries on.
+pub fn run_batch(
+    jobs: &[BatchJob],
+    threads: usize,
+    skip: &(dyn Fn(u64) -> bool + Sync),
+    sink: &(dyn Fn(BatchRecord) + Sync),
+) -> Result<(), rayon::ThreadPoolBuildError> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .thread_name(|i| format!("pullsense-batch-{i}"))
+        .build()?;
+    pool.install(|| {
+        jobs.par_iter()
+            .with_max_len(1)
+            .filter(|j| !skip(j.index))
+            .for_each(|job| {
+                let out = run_world(&job.world, &job.settings);
+                sink(BatchRecord {
+                    index: job.index,
+                    run: out.record,
+                });
+            });
+    });
+    Ok(())
+}

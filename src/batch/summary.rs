@@ -1,0 +1,171 @@
+//! The summary of a set of run records: success rate with its Wilson interval, and the spread of
+//! the scores and instruments.
+
+use super::{percentile, wilson_interval};
+use crate::config::SuccessCriteria;
+use crate::eval::RunRecord;
+use serde::Serialize;
+use std::fmt;
+
+/// What a set of runs came to.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Summary {
+    /// Runs summarised.
+    pub runs: u64,
+    /// Runs meeting the success criteria.
+    pub successes: u64,
+    /// `successes / runs`.
+    pub success_rate: f64,
+    /// 95% Wilson interval of the success rate.
+    pub success_ci: (f64, f64),
+    /// Runs by status: complete, incomplete, diverged, error.
+    pub complete: u64,
+    /// See `complete`.
+    pub incomplete: u64,
+    /// See `complete`.
+    pub diverged: u64,
+    /// See `complete`.
+    pub errors: u64,
+    /// Coverage: mean, 5th percentile, minimum.
+    pub coverage_mean: f64,
+    /// See `coverage_mean`.
+    pub coverage_p5: f64,
+    /// See `coverage_mean`.
+    pub coverage_min: f64,
+    /// `shape_error_max_m`: median and largest, metres.
+    pub shape_error_p50_m: f64,
+    /// See `shape_error_p50_m`.
+    pub shape_error_max_m: f64,
+    /// Pushing slide: mean and largest, metres.
+    pub pushing_slide_mean_m: f64,
+    /// See `pushing_slide_mean_m`.
+    pub pushing_slide_max_m: f64,
+    /// Slide during insertions: mean and largest, metres.
+    pub approach_slide_mean_m: f64,
+    /// See `approach_slide_mean_m`.
+    pub approach_slide_max_m: f64,
+    /// Jams per run (mean).
+    pub jams_mean: f64,
+    /// Stick-slip cycles per run (mean).
+    pub stick_slip_mean: f64,
+    /// Simulated time per run (mean), seconds.
+    pub sim_time_mean_s: f64,
+    /// Wall time per run (mean), seconds.
+    pub wall_time_mean_s: f64,
+}
+
+fn mean(v: &[f64]) -> f64 {
+    if v.is_empty() {
+        f64::NAN
+    } else {
+        v.iter().sum::<f64>() / v.len() as f64
+    }
+}
+
+impl Summary {
+    /// Summarise `records` under `success`.
+    pub fn of(records: &[RunRecord], success: &SuccessCriteria) -> Summary {
+        let n = records.len() as u64;
+        let successes = records.iter().filter(|r| r.succeeded(success)).count() as u64;
+        let count = |s: &str| records.iter().filter(|r| r.status == s).count() as u64;
+        let col = |f: fn(&RunRecord) -> f64| records.iter().map(f).collect::<Vec<f64>>();
+        let coverage = col(|r| r.metrics.coverage);
+        let shape = col(|r| r.metrics.shape_error_max_m);
+        let slide = col(|r| r.pushing_slide_m);
+        let approach = col(|r| r.approach_slide_m);
+        Summary {
+            runs: n,
+            successes,
+            success_rate: if n == 0 {
+                f64::NAN
+            } else {
+                successes as f64 / n as f64
+            },
+            success_ci: wilson_interval(successes, n),
+            complete: count("complete"),
+            incomplete: count("incomplete"),
+            diverged: count("diverged"),
+            errors: count("error"),
+            coverage_mean: mean(&coverage),
+            coverage_p5: percentile(&coverage, 0.05),
+            coverage_min: percentile(&coverage, 0.0),
+            shape_error_p50_m: percentile(&shape, 0.5),
+            shape_error_max_m: percentile(&shape, 1.0),
+            pushing_slide_mean_m: mean(&slide),
+            pushing_slide_max_m: percentile(&slide, 1.0),
+            approach_slide_mean_m: mean(&approach),
+            approach_slide_max_m: percentile(&approach, 1.0),
+            jams_mean: mean(&col(|r| r.jam_events as f64)),
+            stick_slip_mean: mean(&col(|r| r.stick_slip_events as f64)),
+            sim_time_mean_s: mean(&col(|r| r.sim_time_s)),
+            wall_time_mean_s: mean(&col(|r| r.wall_time_s)),
+        }
+    }
+}
+
+impl fmt::Display for Summary {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let rows: [(&str, String); 10] = [
+            (
+                "runs",
+                format!(
+                    "{} ({} complete, {} incomplete, {} diverged, {} error)",
+                    self.runs, self.complete, self.incomplete, self.diverged, self.errors
+                ),
+            ),
+            (
+                "success",
+                format!(
+                    "{}/{} = {:.1}%  (95% Wilson {:.1}–{:.1}%)",
+                    self.successes,
+                    self.runs,
+                    100.0 * self.success_rate,
+                    100.0 * self.success_ci.0,
+                    100.0 * self.success_ci.1
+                ),
+            ),
+            (
+                "coverage",
+                format!(
+                    "mean {:.3}  p5 {:.3}  min {:.3}",
+                    self.coverage_mean, self.coverage_p5, self.coverage_min
+                ),
+            ),
+            (
+                "shape error max",
+                format!(
+                    "median {:.2} mm  worst {:.2} mm",
+                    1e3 * self.shape_error_p50_m,
+                    1e3 * self.shape_error_max_m
+                ),
+            ),
+            (
+                "pushing slide",
+                format!(
+                    "mean {:.2} mm  worst {:.2} mm",
+                    1e3 * self.pushing_slide_mean_m,
+                    1e3 * self.pushing_slide_max_m
+                ),
+            ),
+            (
+                "insertion slide",
+                format!(
+                    "mean {:.2} mm  worst {:.2} mm",
+                    1e3 * self.approach_slide_mean_m,
+                    1e3 * self.approach_slide_max_m
+                ),
+            ),
+            ("jams", format!("{:.2} per run", self.jams_mean)),
+            ("stick-slip", format!("{:.2} per run", self.stick_slip_mean)),
+            ("sim time", format!("{:.1} s per run", self.sim_time_mean_s)),
+            (
+                "wall time",
+                format!("{:.2} s per run", self.wall_time_mean_s),
+            ),
+        ];
+        for (k, v) in &rows {
+            writeln!(f, "  {k:<16} {v}")?;
+        }
+        Ok(())
+    }
+}

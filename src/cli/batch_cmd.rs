@@ -1,0 +1,191 @@
+//! `pullsense batch`: many worlds in parallel, one JSON line per finished run, then a summary.
+
+use super::overrides::FrictionArgs;
+use super::results_file::{Existing, ResultsFile};
+use super::world_spec;
+use clap::Args;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use pullsense::batch::{BatchJob, BatchRecord, Summary, run_batch};
+use pullsense::config::Config;
+use pullsense::eval::{Backend, RunSettings, Strategy};
+use std::path::PathBuf;
+use std::sync::{Arc, Mutex};
+
+#[derive(Debug, Args)]
+pub struct BatchArgs {
+    /// Worlds: files, globs, directories, or random:N[:family][@seed] (N generated worlds, seeds
+    /// seed..seed+N, family pits|undercut|mixed, default mixed@0).
+    #[arg(long, num_args = 1.., required = true, value_name = "SPEC")]
+    worlds: Vec<String>,
+    /// Probe backend: ideal (exact geometry) or physics (the rapier rig).
+    #[arg(long, default_value = "physics")]
+    backend: Backend,
+    /// Planner: pulling (Kaneko–Tsuji) or naive (the pushing baseline of Fig. 2(a)).
+    #[arg(long, default_value = "pulling")]
+    strategy: Strategy,
+    #[command(flatten)]
+    friction: FrictionArgs,
+    /// Worker threads (each run is single-threaded); default: all cores.
+    #[arg(long, default_value_t = 0)]
+    threads: usize,
+    /// Seed of the sensor noise (the same for every run).
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Results file: one run record per line (JSON), flushed as each run finishes.
+    #[arg(long, value_name = "FILE")]
+    out: PathBuf,
+    /// Keep the records already in --out and run only the missing ones.
+    #[arg(long, conflicts_with = "overwrite")]
+    resume: bool,
+    /// Replace an --out that already holds results.
+    #[arg(long)]
+    overwrite: bool,
+}
+
+/// How a set of jobs is run from the command line.
+pub struct Execution<'a> {
+    /// The jobs.
+    pub jobs: &'a [BatchJob],
+    /// Worker threads (0 = all cores).
+    pub threads: usize,
+    /// Where records go.
+    pub out: &'a std::path::Path,
+    /// What to do with an existing results file.
+    pub existing: Existing,
+}
+
+/// Run `exec.jobs` (skipping those already in the results file), with a progress bar on a
+/// terminal; returns every record, resumed and new, in index order.
+pub fn execute(exec: Execution<'_>) -> anyhow::Result<Vec<BatchRecord>> {
+    let file = ResultsFile::open(exec.out, exec.jobs, exec.existing)?;
+    let todo = exec.jobs.len() - file.done.len();
+    if !file.done.is_empty() {
+        eprintln!(
+            "resuming {}: {} of {} runs already done",
+            exec.out.display(),
+            file.done.len(),
+            exec.jobs.len()
+        );
+    }
+    let bar = ProgressBar::with_draw_target(Some(todo as u64), ProgressDrawTarget::stderr());
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{bar:32} {pos}/{len} runs  {per_sec}  elapsed {elapsed_precise}  ETA {eta_precise}  {msg}",
+        )
+        .expect("valid template"),
+    );
+    let fresh: Mutex<Vec<BatchRecord>> = Mutex::new(Vec::with_capacity(todo));
+    let failure: Mutex<Option<anyhow::Error>> = Mutex::new(None);
+    let done = &file.done;
+    run_batch(
+        exec.jobs,
+        exec.threads,
+        &|i| done.contains_key(&i),
+        &|rec| {
+            if let Err(e) = file.append(&rec) {
+                failure.lock().unwrap().get_or_insert(e);
+            }
+            bar.set_message(format!("last: {} {}", rec.run.world, rec.run.status));
+            bar.inc(1);
+            fresh.lock().unwrap().push(rec);
+        },
+    )?;
+    bar.finish_and_clear();
+    if let Some(e) = failure.into_inner().unwrap() {
+        return Err(e);
+    }
+    let mut all: Vec<BatchRecord> = file.done.values().cloned().collect();
+    all.extend(fresh.into_inner().unwrap());
+    all.sort_by_key(|r| r.index);
+    file.finish(&all)?;
+    Ok(all)
+}
+
+/// Print problem runs (errors and divergences) and say whether any occurred.
+pub fn report_failures(records: &[BatchRecord]) -> bool {
+    let bad: Vec<&BatchRecord> = records
+        .iter()
+        .filter(|r| matches!(r.run.status.as_str(), "error" | "diverged"))
+        .collect();
+    for r in bad.iter().take(10) {
+        println!(
+            "  run {} ({}): {}{}",
+            r.index,
+            r.run.world,
+            r.run.status,
+            r.run
+                .error
+                .as_deref()
+                .map(|e| format!(": {e}"))
+                .unwrap_or_default()
+        );
+    }
+    if bad.len() > 10 {
+        println!("  … and {} more", bad.len() - 10);
+    }
+    !bad.is_empty()
+}
+
+pub fn run(args: BatchArgs, config: &Config) -> anyhow::Result<i32> {
+    let config = args.friction.apply(config)?;
+    let worlds = world_spec::expand(&args.worlds)?;
+    let settings = RunSettings {
+        backend: args.backend,
+        strategy: args.strategy,
+        config: config.clone(),
+        seed: args.seed,
+    };
+    let jobs: Vec<BatchJob> = worlds
+        .into_iter()
+        .enumerate()
+        .map(|(i, w)| BatchJob {
+            index: i as u64,
+            world: Arc::new(w),
+            settings: settings.clone(),
+        })
+        .collect();
+    let existing = match (args.resume, args.overwrite) {
+        (true, _) => Existing::Resume,
+        (_, true) => Existing::Overwrite,
+        _ => Existing::Refuse,
+    };
+    let t0 = std::time::Instant::now();
+    let records = execute(Execution {
+        jobs: &jobs,
+        threads: args.threads,
+        out: &args.out,
+        existing,
+    })?;
+    let runs: Vec<_> = records.iter().map(|r| r.run.clone()).collect();
+    let summary = Summary::of(&runs, &config.success);
+    println!(
+        "batch: {} runs, {} backend, {} strategy, mu_s {} mu_k {} tau0 {} N·m → {}",
+        runs.len(),
+        args.backend.name(),
+        args.strategy.name(),
+        config.rig.mu_s,
+        config.rig.mu_k,
+        config.rig.tau0_nm,
+        args.out.display()
+    );
+    print!("{summary}");
+    let c = &config.success;
+    println!(
+        "  (success: {}coverage >= {}, shape error <= {} mm, false W3 <= {}%, pushing slide <= {} mm)",
+        if c.require_complete { "complete, " } else { "" },
+        c.min_coverage,
+        c.max_shape_error_m * 1e3,
+        c.max_false_w3_frac * 100.0,
+        c.max_pushing_slide_m * 1e3
+    );
+    println!(
+        "  {:.1} s wall for this invocation on {} threads",
+        t0.elapsed().as_secs_f64(),
+        if args.threads == 0 {
+            rayon::current_num_threads()
+        } else {
+            args.threads
+        }
+    );
+    Ok(if report_failures(&records) { 1 } else { 0 })
+}

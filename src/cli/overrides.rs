@@ -1,0 +1,55 @@
+//! Command-line overrides of the friction and the reference torque, shared by `run` and `batch`.
+
+use super::io::bad;
+use clap::Args;
+use pullsense::config::Config;
+
+/// `--mu-s`, `--mu-k`, `--tau0`.
+#[derive(Debug, Clone, Args)]
+pub struct FrictionArgs {
+    /// Static friction (overrides the config; mu_k follows down to it unless given).
+    #[arg(long)]
+    pub mu_s: Option<f64>,
+    /// Kinetic friction (overrides the config).
+    #[arg(long)]
+    pub mu_k: Option<f64>,
+    /// Reference torque tau0, N·m (overrides the config).
+    #[arg(long)]
+    pub tau0: Option<f64>,
+}
+
+impl FrictionArgs {
+    /// `config` with the overrides applied and validated (bad values are bad input).
+    pub fn apply(&self, config: &Config) -> anyhow::Result<Config> {
+        let mut config = config.clone();
+        set(&mut config, self.mu_s, self.mu_k, self.tau0);
+        config
+            .validate()
+            .map_err(|e| bad(format!("command line: {}", flag_names(&e))))?;
+        Ok(config)
+    }
+}
+
+/// Put friction and torque values into `config` (mu_k follows mu_s down unless given).
+pub fn set(config: &mut Config, mu_s: Option<f64>, mu_k: Option<f64>, tau0: Option<f64>) {
+    if let Some(v) = mu_s {
+        config.rig.mu_s = v;
+        if mu_k.is_none() {
+            config.rig.mu_k = config.rig.mu_k.min(v);
+        }
+    }
+    if let Some(v) = mu_k {
+        config.rig.mu_k = v;
+    }
+    if let Some(v) = tau0 {
+        config.rig.tau0_nm = v;
+    }
+}
+
+/// A config validation message with the overridable fields named as their flags.
+pub fn flag_names(message: &str) -> String {
+    message
+        .replace("rig.mu_s", "--mu-s")
+        .replace("rig.mu_k", "--mu-k")
+        .replace("rig.tau0_nm", "--tau0")
+}

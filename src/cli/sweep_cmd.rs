@@ -1,0 +1,224 @@
+//! `pullsense sweep`: a grid of friction settings × reference torques over a set of worlds, as
+//! CSV and a plot, with the recommended `tau0` band per friction setting.
+
+use super::batch_cmd::{Execution, execute, report_failures};
+use super::io::{bad, write_text};
+use super::overrides::{flag_names, set};
+use super::results_file::Existing;
+use super::world_spec;
+use anyhow::Context;
+use clap::Args;
+use pullsense::batch::{BatchJob, GridPoint, parse_list, recommend_bands, sweep_rows};
+use pullsense::config::Config;
+use pullsense::eval::{Backend, RunSettings, Strategy};
+use pullsense::render::render_sweep;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// Static friction values: a,b,c or START:STOP:N.
+    #[arg(long, value_name = "LIST")]
+    mu_s: String,
+    /// Kinetic friction values (pairs with mu_k > mu_s are skipped).
+    #[arg(long, value_name = "LIST", conflicts_with = "mu_ratio")]
+    mu_k: Option<String>,
+    /// mu_k = R · mu_s (default: the config's mu_k / mu_s).
+    #[arg(long, value_name = "R")]
+    mu_ratio: Option<f64>,
+    /// Reference torques, N·m: a,b,c or START:STOP:N.
+    #[arg(long, value_name = "LIST")]
+    tau0: String,
+    /// Worlds: files, globs, directories, or random:N[:family][@seed].
+    #[arg(long, num_args = 1.., required = true, value_name = "SPEC")]
+    worlds: Vec<String>,
+    /// Probe backend: ideal or physics.
+    #[arg(long, default_value = "physics")]
+    backend: Backend,
+    /// Planner: pulling or naive.
+    #[arg(long, default_value = "pulling")]
+    strategy: Strategy,
+    /// Worker threads; default: all cores.
+    #[arg(long, default_value_t = 0)]
+    threads: usize,
+    /// Seed of the sensor noise.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// CSV output, one row per grid point. The runs go to the same path with `.runs.jsonl`.
+    #[arg(long, value_name = "FILE")]
+    out: PathBuf,
+    /// Draw success and time against tau0 as SVG.
+    #[arg(long, value_name = "FILE")]
+    plot: Option<PathBuf>,
+    /// Keep the runs already done (in the `.runs.jsonl` file) and run only the missing ones.
+    #[arg(long, conflicts_with = "overwrite")]
+    resume: bool,
+    /// Replace runs left by an earlier sweep to the same --out.
+    #[arg(long)]
+    overwrite: bool,
+}
+
+fn list(flag: &str, text: &str) -> anyhow::Result<Vec<f64>> {
+    parse_list(text).map_err(|e| bad(format!("command line: {flag}: {e}")))
+}
+
+/// The grid points, in order: friction settings outermost, then `tau0`.
+fn grid(args: &SweepArgs, config: &Config) -> anyhow::Result<Vec<GridPoint>> {
+    let mu_s = list("--mu-s", &args.mu_s)?;
+    let tau0 = list("--tau0", &args.tau0)?;
+    let mut friction: Vec<(f64, f64)> = Vec::new();
+    match (&args.mu_k, args.mu_ratio) {
+        (Some(k), _) => {
+            let mu_k = list("--mu-k", k)?;
+            for &s in &mu_s {
+                for &k in &mu_k {
+                    if k <= s {
+                        friction.push((s, k));
+                    }
+                }
+            }
+            if friction.is_empty() {
+                return Err(bad(
+                    "command line: --mu-k: every value exceeds every --mu-s (rule: mu_k <= mu_s)",
+                ));
+            }
+        }
+        (None, r) => {
+            let r = r.unwrap_or(if config.rig.mu_s > 0.0 {
+                config.rig.mu_k / config.rig.mu_s
+            } else {
+                1.0
+            });
+            if !(0.0..=1.0).contains(&r) {
+                return Err(bad(format!(
+                    "command line: --mu-ratio: {r} is outside 0..=1 (rule: mu_k <= mu_s)"
+                )));
+            }
+            friction.extend(mu_s.iter().map(|&s| (s, s * r)));
+        }
+    }
+    let mut points = Vec::new();
+    for &(s, k) in &friction {
+        for &t in &tau0 {
+            let mut c = config.clone();
+            set(&mut c, Some(s), Some(k), Some(t));
+            c.validate().map_err(|e| {
+                bad(format!(
+                    "command line: grid point mu_s {s} mu_k {k} tau0 {t}: {}",
+                    flag_names(&e)
+                ))
+            })?;
+            points.push(GridPoint {
+                mu_s: s,
+                mu_k: k,
+                tau0: t,
+            });
+        }
+    }
+    Ok(points)
+}
+
+pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
+    let points = grid(&args, config)?;
+    let worlds: Vec<Arc<_>> = world_spec::expand(&args.worlds)?
+        .into_iter()
+        .map(Arc::new)
+        .collect();
+    let n = worlds.len() as u64;
+    let mut jobs = Vec::with_capacity(points.len() * worlds.len());
+    for (p, g) in points.iter().enumerate() {
+        let mut c = config.clone();
+        set(&mut c, Some(g.mu_s), Some(g.mu_k), Some(g.tau0));
+        let settings = RunSettings {
+            backend: args.backend,
+            strategy: args.strategy,
+            config: c,
+            seed: args.seed,
+        };
+        for (w, world) in worlds.iter().enumerate() {
+            jobs.push(BatchJob {
+                index: p as u64 * n + w as u64,
+                world: world.clone(),
+                settings: settings.clone(),
+            });
+        }
+    }
+    let runs_path = args.out.with_extension("runs.jsonl");
+    let existing = match (args.resume, args.overwrite) {
+        (true, _) => Existing::Resume,
+        (_, true) => Existing::Overwrite,
+        _ => Existing::Refuse,
+    };
+    println!(
+        "sweep: {} grid points × {} worlds = {} runs ({} backend, {} strategy); runs → {}",
+        points.len(),
+        n,
+        jobs.len(),
+        args.backend.name(),
+        args.strategy.name(),
+        runs_path.display()
+    );
+    let t0 = std::time::Instant::now();
+    let records = execute(Execution {
+        jobs: &jobs,
+        threads: args.threads,
+        out: &runs_path,
+        existing,
+    })?;
+    let rows = sweep_rows(&points, n, &records, &config.success);
+    let mut w = csv::Writer::from_writer(Vec::new());
+    for r in &rows {
+        w.serialize(r)?;
+    }
+    let text = String::from_utf8(w.into_inner().context("writing CSV")?)?;
+    write_text(&args.out, &text)?;
+    println!(
+        "{:>6} {:>6} {:>7} {:>6} {:>15} {:>8} {:>9} {:>7} {:>9}",
+        "mu_s", "mu_k", "tau0", "runs", "success (CI)", "cov", "slide mm", "jams", "sim s"
+    );
+    for r in &rows {
+        println!(
+            "{:>6} {:>6} {:>7} {:>6} {:>5.1}% ({:>2.0}–{:>3.0}) {:>8.3} {:>9.2} {:>7.2} {:>9.1}",
+            r.mu_s,
+            r.mu_k,
+            r.tau0,
+            r.runs,
+            100.0 * r.success_rate,
+            100.0 * r.success_lo,
+            100.0 * r.success_hi,
+            r.coverage_mean,
+            1e3 * r.pushing_slide_mean_m,
+            r.jams_mean,
+            r.sim_time_mean_s
+        );
+    }
+    println!(
+        "recommended tau0 (success within 2 points of the best; fastest = least sim time per run):"
+    );
+    for b in recommend_bands(&rows) {
+        let within: Vec<String> = b.tau0_within.iter().map(|t| format!("{t}")).collect();
+        println!(
+            "  mu_s {} mu_k {}: best {:.1}%; tau0 in {{{}}}; fastest {} N·m ({:.1} s sim per run)",
+            b.mu_s,
+            b.mu_k,
+            100.0 * b.best_rate,
+            within.join(", "),
+            b.fastest_tau0,
+            b.fastest_sim_time_s
+        );
+    }
+    println!("  wrote {}", args.out.display());
+    if let Some(path) = &args.plot {
+        let title = format!(
+            "pullsense sweep: {} worlds, {} backend, {} strategy",
+            n,
+            args.backend.name(),
+            args.strategy.name()
+        );
+        let svg = render_sweep(&rows, &title).map_err(anyhow::Error::msg)?;
+        write_text(path, &svg)?;
+        println!("  wrote {}", path.display());
+    }
+    println!("  {:.1} s wall", t0.elapsed().as_secs_f64());
+    Ok(if report_failures(&records) { 1 } else { 0 })
+}

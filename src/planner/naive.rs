@@ -1,0 +1,217 @@
+//! The pushing baseline of the paper's Fig. 2(a): insert at an arbitrary point, then trace both
+//! ways from that first contact with the same torque law.
+//!
+//! For each lid `(A0, B0)`: the probe comes straight down (along the lid's inward normal) at the
+//! lid's middle; from the first contact it traces towards `B0` and then, after going back to the
+//! same insertion, towards `A0`. The end joint heads straight for the point one probe length
+//! above the lid end, under the torque `tau = tau0 · sgn(v, t*)` of Theorem 4, which presses the
+//! tip towards the side it is heading for. Nothing keeps the motion a pulling one: where the
+//! surface falls away ahead the tip runs ahead of the joint (`v·t* > 0`, pushing) into the next
+//! rise. Where the tip leaves the surface, the probe is inserted again along its axis and the
+//! trace goes on. A side
+//! is done when the tip reaches its lid end, and has failed when a motion is blocked (a jam) or
+//! the tip cannot find the surface again; the run is `complete` when both sides of every lid are
+//! done.
+//! Like the pulling planner, it sees only the probe's sensors.
+
+use super::explore::{Exploration, PlannerCounters, Status};
+use crate::geometry::{Segment, Vec2, cross};
+use crate::probe::{MotionEnd, Probe, Sensors, TraceCommand, TraceControl};
+
+/// Samples without a tip contact after which a trace counts as having left the surface.
+const LOST_SAMPLES: usize = 20;
+
+/// A tip contact farther than `eps ×` this from the last one is a jump.
+const JUMP_EPS: f64 = 4.0;
+
+/// Most trace-and-reinsert segments of one side.
+const MAX_SEGMENTS: usize = 200;
+
+/// Explore every lid with the naive strategy; `eps` is the world's smoothness scale.
+pub fn explore_naive(
+    probe: &mut dyn Probe,
+    lids: &[(Vec2, Vec2)],
+    eps: f64,
+    approach_clearance_m: f64,
+) -> Exploration {
+    let mut out = Exploration {
+        status: Status::Complete,
+        w1: Vec::new(),
+        w2: Vec::new(),
+        w3: Vec::new(),
+        registered: Vec::new(),
+        unknown: Vec::new(),
+        postures: Vec::new(),
+        counters: PlannerCounters::default(),
+    };
+    for &(a0, b0) in lids {
+        let mut lid = Lid {
+            probe: &mut *probe,
+            out: &mut out,
+            a0,
+            b0,
+            eps,
+            clear: approach_clearance_m,
+        };
+        let to_b = lid.side(b0);
+        let to_a = lid.side(a0);
+        if !(to_a && to_b) {
+            out.status = Status::Incomplete;
+        }
+    }
+    out
+}
+
+struct Lid<'a> {
+    probe: &'a mut dyn Probe,
+    out: &'a mut Exploration,
+    a0: Vec2,
+    b0: Vec2,
+    eps: f64,
+    clear: f64,
+}
+
+impl Lid<'_> {
+    fn note(&mut self) {
+        let s = self.probe.sensors();
+        let tip = s.joint_pos + s.probe_dir * self.probe.arm().probe_m;
+        self.out.postures.push((s.joint_pos, tip));
+    }
+
+    fn tip_point(s: &Sensors) -> Option<Vec2> {
+        s.tip().map(|t| s.point_at(t.s_m))
+    }
+
+    /// Insert straight down at the lid's middle and trace towards `end`; whether the tip got there.
+    fn side(&mut self, end: Vec2) -> bool {
+        let l = self.probe.arm().probe_m;
+        let d = (self.b0 - self.a0).normalize();
+        let up = Vec2::new(-d.y, d.x);
+        let mid = 0.5 * (self.a0 + self.b0);
+        // Rise clear of the lid's line, cross above it, and come down over the middle.
+        let s = self.probe.sensors().clone();
+        let height = |p: Vec2| (p - self.a0).dot(&up);
+        let tip = s.joint_pos + s.probe_dir * l;
+        let retract = if height(tip) < self.clear && s.probe_dir.dot(&up) < -1e-3 {
+            (self.clear - height(tip)) / -s.probe_dir.dot(&up)
+        } else {
+            0.0
+        };
+        let cruise = l + self.clear;
+        let after = s.joint_pos - s.probe_dir * retract;
+        let high = after + up * (cruise - height(after)).max(0.0);
+        let angle = (-up).y.atan2((-up).x);
+        let above = mid + up * cruise;
+        let mut ok = self.probe.move_free(retract, high, s.probe_angle()).end == MotionEnd::Limit;
+        self.note();
+        ok &= self.probe.move_free(0.0, above, angle).end == MotionEnd::Limit;
+        self.note();
+        if !ok {
+            return false;
+        }
+        let ins = self.probe.insert(2.0 * l + self.clear);
+        self.out.counters.insertions += 1;
+        self.note();
+        let s = self.probe.sensors().clone();
+        let Some(start) = Self::tip_point(&s).filter(|_| ins.end == MotionEnd::Contact) else {
+            return false;
+        };
+        let eps = self.eps;
+        // The joint heads straight for the point a probe length above the lid end, where a
+        // probe normal to the lid would rest its tip on the end.
+        let goal = end + up * l;
+        let mut lines: Vec<Vec<Vec2>> = vec![vec![start]];
+        let mut reached = false;
+        let mut prev_joint = s.joint_pos;
+        // Trace; where the tip leaves the surface, insert again along the probe and go on. The
+        // side ends at its lid end, when a motion is blocked (a jam), when the tip cannot find
+        // the surface again, or when a segment gains nothing.
+        for _ in 0..MAX_SEGMENTS {
+            let s = self.probe.sensors().clone();
+            let to_goal = goal - s.joint_pos;
+            if to_goal.norm() < eps {
+                break;
+            }
+            let v = to_goal.normalize();
+            // The same torque law as the pulling planner: tau_paper = tau0 · sgn(v, t*)
+            // (clockwise positive) → tau_code = -sgn · tau0; it presses the tip towards `end`.
+            let torque_sign = -cross(v, s.probe_dir).signum();
+            let mut missing = 0usize;
+            let line = lines.last_mut().unwrap();
+            let out = self.probe.trace(
+                TraceCommand {
+                    direction: v,
+                    torque_sign,
+                    max_distance_m: to_goal.norm(),
+                },
+                &mut |s: &Sensors| match Self::tip_point(s) {
+                    Some(tip) => {
+                        missing = 0;
+                        let last = *line.last().unwrap();
+                        if (tip - last).norm() > JUMP_EPS * eps {
+                            // The contact jumped: the stretch between is not traced.
+                            return TraceControl::Stop;
+                        }
+                        if (tip - last).norm() > 0.25 * eps {
+                            line.push(tip);
+                        }
+                        // At the lid end, or just past it (the tip moved across it).
+                        if Segment::new(last, tip).distance_to(end) < eps {
+                            reached = true;
+                            return TraceControl::Stop;
+                        }
+                        TraceControl::Continue
+                    }
+                    None => {
+                        missing += 1;
+                        if missing > LOST_SAMPLES {
+                            TraceControl::Stop
+                        } else {
+                            TraceControl::Continue
+                        }
+                    }
+                },
+            );
+            self.out.counters.traces += 1;
+            self.note();
+            let joint = self.probe.sensors().joint_pos;
+            let gained = (joint - prev_joint).norm();
+            prev_joint = joint;
+            if reached || out.end != MotionEnd::Stopped || gained < 0.25 * eps {
+                break;
+            }
+            // Contact lost or jumped: come down along the probe until the tip touches again.
+            let tip_now = Self::tip_point(self.probe.sensors());
+            let tip = match tip_now {
+                Some(t) => Some(t),
+                None => {
+                    let ins = self.probe.insert(l);
+                    self.out.counters.insertions += 1;
+                    self.note();
+                    Self::tip_point(self.probe.sensors()).filter(|_| ins.end == MotionEnd::Contact)
+                }
+            };
+            match tip {
+                // Found again next to where it was lost: the same traced stretch goes on.
+                Some(tip)
+                    if (tip - *lines.last().unwrap().last().unwrap()).norm() <= JUMP_EPS * eps =>
+                {
+                    lines.last_mut().unwrap().push(tip);
+                }
+                Some(tip) => lines.push(vec![tip]),
+                None => break,
+            }
+        }
+        let mut line = lines.pop().unwrap();
+        self.out
+            .w1
+            .extend(lines.into_iter().filter(|l| l.len() >= 2));
+        if reached {
+            line.push(end);
+        }
+        if line.len() >= 2 {
+            self.out.w1.push(line);
+        }
+        reached
+    }
+}

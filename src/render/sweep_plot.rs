@@ -1,0 +1,123 @@
+//! The sweep picture: success rate (with its 95% interval) and simulated time per run against
+//! `tau0`, one line per friction setting.
+
+use crate::batch::SweepRow;
+use plotters::prelude::*;
+
+const PALETTE: [RGBColor; 8] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(23, 190, 207),
+];
+
+/// Draw `rows` as an SVG document; `title` goes on top.
+pub fn render_sweep(rows: &[SweepRow], title: &str) -> Result<String, String> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (900, 760)).into_drawing_area();
+        draw(&root, rows, title).map_err(|e| format!("drawing the sweep: {e}"))?;
+        root.present()
+            .map_err(|e| format!("drawing the sweep: {e}"))?;
+    }
+    Ok(svg)
+}
+
+type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
+
+fn draw(root: &Area<'_>, rows: &[SweepRow], title: &str) -> Result<(), Box<dyn std::error::Error>> {
+    root.fill(&WHITE)?;
+    let root = root.titled(title, ("sans-serif", 20))?;
+    let (top, bottom) = root.split_vertically(400);
+    let mut settings: Vec<(f64, f64)> = Vec::new();
+    for r in rows {
+        if !settings.contains(&(r.mu_s, r.mu_k)) {
+            settings.push((r.mu_s, r.mu_k));
+        }
+    }
+    let (t_lo, t_hi) = rows
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), r| {
+            (a.min(r.tau0), b.max(r.tau0))
+        });
+    let pad = ((t_hi - t_lo) * 0.05).max(0.01);
+    let x = (t_lo - pad)..(t_hi + pad);
+    let time_hi = rows
+        .iter()
+        .map(|r| r.sim_time_mean_s)
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max)
+        .max(1.0)
+        * 1.1;
+    let series = |mu: (f64, f64)| {
+        let mut v: Vec<&SweepRow> = rows
+            .iter()
+            .filter(|r| (r.mu_s, r.mu_k) == mu && r.runs > 0)
+            .collect();
+        v.sort_by(|a, b| a.tau0.total_cmp(&b.tau0));
+        v
+    };
+
+    let mut chart = ChartBuilder::on(&top)
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(x.clone(), 0.0..1.02)?;
+    chart
+        .configure_mesh()
+        .x_desc("tau0 (N·m)")
+        .y_desc("success rate (95% Wilson interval)")
+        .draw()?;
+    for (i, &mu) in settings.iter().enumerate() {
+        let c = PALETTE[i % PALETTE.len()];
+        let pts = series(mu);
+        chart
+            .draw_series(LineSeries::new(
+                pts.iter().map(|r| (r.tau0, r.success_rate)),
+                c.stroke_width(2),
+            ))?
+            .label(format!("mu_s {} mu_k {}", mu.0, mu.1))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+        chart.draw_series(pts.iter().map(|r| {
+            ErrorBar::new_vertical(r.tau0, r.success_lo, r.success_rate, r.success_hi, c, 6)
+        }))?;
+        chart.draw_series(
+            pts.iter()
+                .map(|r| Circle::new((r.tau0, r.success_rate), 3, c.filled())),
+        )?;
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::LowerRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
+
+    let mut chart = ChartBuilder::on(&bottom)
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(x, 0.0..time_hi)?;
+    chart
+        .configure_mesh()
+        .x_desc("tau0 (N·m)")
+        .y_desc("simulated time per run (s)")
+        .draw()?;
+    for (i, &mu) in settings.iter().enumerate() {
+        let c = PALETTE[i % PALETTE.len()];
+        let pts = series(mu);
+        chart.draw_series(LineSeries::new(
+            pts.iter().map(|r| (r.tau0, r.sim_time_mean_s)),
+            c.stroke_width(2),
+        ))?;
+        chart.draw_series(
+            pts.iter()
+                .map(|r| Circle::new((r.tau0, r.sim_time_mean_s), 3, c.filled())),
+        )?;
+    }
+    Ok(())
+}
