@@ -37,8 +37,9 @@ pub fn parse_list(text: &str) -> Result<Vec<f64>, String> {
             if n == 1 {
                 vec![a]
             } else {
+                // Rounded to 12 significant digits, so 0.1:0.5:5 gives 0.3, not 0.30000000000000004.
                 (0..n)
-                    .map(|i| a + (b - a) * i as f64 / (n - 1) as f64)
+                    .map(|i| round_sig(a + (b - a) * i as f64 / (n - 1) as f64))
                     .collect()
             }
         }
@@ -52,6 +53,14 @@ pub fn parse_list(text: &str) -> Result<Vec<f64>, String> {
         return Err(format!("`{text}` holds no value"));
     }
     Ok(values)
+}
+
+fn round_sig(v: f64) -> f64 {
+    if v == 0.0 || !v.is_finite() {
+        return v;
+    }
+    let scale = 10f64.powi(11 - v.abs().log10().floor() as i32);
+    (v * scale).round() / scale
 }
 
 /// One row of a sweep's CSV: a grid point and the summary of its runs.
@@ -198,6 +207,10 @@ mod tests {
         assert_eq!(parse_list("0.1:0.3:3").unwrap().len(), 3);
         assert!((parse_list("0.1:0.3:3").unwrap()[1] - 0.2).abs() < 1e-12);
         assert_eq!(parse_list("0.5:0.9:1").unwrap(), vec![0.5]);
+        assert_eq!(
+            parse_list("0.1:0.5:5").unwrap(),
+            vec![0.1, 0.2, 0.3, 0.4, 0.5]
+        );
         for bad in [
             "",
             "a",

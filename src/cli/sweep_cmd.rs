@@ -158,6 +158,11 @@ pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
         args.strategy.name(),
         runs_path.display()
     );
+    if args.backend == Backend::Ideal {
+        println!(
+            "  note: the ideal backend has no friction and no torque law; every grid point gives the same runs"
+        );
+    }
     let t0 = std::time::Instant::now();
     let records = execute(Execution {
         jobs: &jobs,
