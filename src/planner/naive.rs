@@ -3,15 +3,16 @@
 //!
 //! For each lid `(A0, B0)`: the probe comes straight down (along the lid's inward normal) at the
 //! lid's middle; from the first contact it traces towards `B0` and then, after going back to the
-//! same insertion, towards `A0`. The end joint heads straight for the point one probe length
-//! above the lid end, under the torque `tau = tau0 · sgn(v, t*)` of Theorem 4, which presses the
-//! tip towards the side it is heading for. Nothing keeps the motion a pulling one: where the
-//! surface falls away ahead the tip runs ahead of the joint (`v·t* > 0`, pushing) into the next
-//! rise. Where the tip leaves the surface, the probe is inserted again along its axis and the
-//! trace goes on. A side
-//! is done when the tip reaches its lid end, and has failed when a motion is blocked (a jam) or
-//! the tip cannot find the surface again; the run is `complete` when both sides of every lid are
-//! done.
+//! same insertion, towards `A0`. The end joint moves along the surface as the tip feels it: first
+//! along the lid, then, segment by segment, along the chord of the last contacts (a surface
+//! follower), under the torque `tau = tau0 · sgn(v, t*)` of Theorem 4, which presses the tip
+//! towards the side it is heading for. Nothing keeps the motion a pulling one: towards the inside
+//! of a concave stretch the probe leans ahead of its joint (`v·t* > 0`) and the tip is pushed
+//! into the rise, where friction can jam it. Where the tip leaves the surface, the probe is
+//! inserted again along its axis and the trace goes on. A side is done when the tip reaches its
+//! lid end, and has failed when a motion is blocked (a jam), the tip cannot find the surface
+//! again, or the distance budget runs out; the run is `complete` when both sides of every lid
+//! are done.
 //! Like the pulling planner, it sees only the probe's sensors.
 
 use super::explore::{Exploration, PlannerCounters, Status};
@@ -24,8 +25,11 @@ const LOST_SAMPLES: usize = 20;
 /// A tip contact farther than `eps ×` this from the last one is a jump.
 const JUMP_EPS: f64 = 4.0;
 
-/// Most trace-and-reinsert segments of one side.
-const MAX_SEGMENTS: usize = 200;
+/// Most trace segments of one side.
+const MAX_SEGMENTS: usize = 2000;
+
+/// Length of one trace segment, as a multiple of `eps`: the heading is renewed after each.
+const SEGMENT_EPS: f64 = 2.5;
 
 /// Explore every lid with the naive strategy; `eps` is the world's smoothness scale.
 pub fn explore_naive(
@@ -117,22 +121,26 @@ impl Lid<'_> {
             return false;
         };
         let eps = self.eps;
-        // The joint heads straight for the point a probe length above the lid end, where a
-        // probe normal to the lid would rest its tip on the end.
-        let goal = end + up * l;
+        let seg = SEGMENT_EPS * eps;
         let mut lines: Vec<Vec<Vec2>> = vec![vec![start]];
         let mut reached = false;
-        let mut prev_joint = s.joint_pos;
-        // Trace; where the tip leaves the surface, insert again along the probe and go on. The
-        // side ends at its lid end, when a motion is blocked (a jam), when the tip cannot find
-        // the surface again, or when a segment gains nothing.
+        // The first heading is along the lid towards `end`; after that, along the surface as the
+        // last contacts show it (a chord of about one segment), kept pointing the same way.
+        let mut v = if (end - self.b0).norm() < (end - self.a0).norm() {
+            d
+        } else {
+            -d
+        };
+        let mut travelled = 0.0;
+        let budget = 3.0 * ((self.b0 - self.a0).norm() + l);
+        // Trace in short segments; where the tip leaves the surface, insert again along the
+        // probe and go on. The side ends at its lid end, when a motion is blocked (a jam), when
+        // the tip cannot find the surface again, or when the distance budget is spent.
         for _ in 0..MAX_SEGMENTS {
-            let s = self.probe.sensors().clone();
-            let to_goal = goal - s.joint_pos;
-            if to_goal.norm() < eps {
+            if travelled >= budget {
                 break;
             }
-            let v = to_goal.normalize();
+            let s = self.probe.sensors().clone();
             // The same torque law as the pulling planner: tau_paper = tau0 · sgn(v, t*)
             // (clockwise positive) → tau_code = -sgn · tau0; it presses the tip towards `end`.
             let torque_sign = -cross(v, s.probe_dir).signum();
@@ -142,7 +150,7 @@ impl Lid<'_> {
                 TraceCommand {
                     direction: v,
                     torque_sign,
-                    max_distance_m: to_goal.norm(),
+                    max_distance_m: seg,
                 },
                 &mut |s: &Sensors| match Self::tip_point(s) {
                     Some(tip) => {
@@ -174,32 +182,39 @@ impl Lid<'_> {
             );
             self.out.counters.traces += 1;
             self.note();
-            let joint = self.probe.sensors().joint_pos;
-            let gained = (joint - prev_joint).norm();
-            prev_joint = joint;
-            if reached || out.end != MotionEnd::Stopped || gained < 0.25 * eps {
+            travelled += out.travelled.abs();
+            if reached || !matches!(out.end, MotionEnd::Stopped | MotionEnd::Limit) {
                 break;
             }
-            // Contact lost or jumped: come down along the probe until the tip touches again.
-            let tip_now = Self::tip_point(self.probe.sensors());
-            let tip = match tip_now {
+            let tip = match Self::tip_point(self.probe.sensors()) {
                 Some(t) => Some(t),
                 None => {
+                    // Contact lost: come down along the probe until the tip touches again.
                     let ins = self.probe.insert(l);
                     self.out.counters.insertions += 1;
                     self.note();
                     Self::tip_point(self.probe.sensors()).filter(|_| ins.end == MotionEnd::Contact)
                 }
             };
-            match tip {
-                // Found again next to where it was lost: the same traced stretch goes on.
-                Some(tip)
-                    if (tip - *lines.last().unwrap().last().unwrap()).norm() <= JUMP_EPS * eps =>
-                {
-                    lines.last_mut().unwrap().push(tip);
+            let Some(tip) = tip else {
+                break;
+            };
+            let line = lines.last_mut().unwrap();
+            if (tip - *line.last().unwrap()).norm() <= JUMP_EPS * eps {
+                // Found again next to where it was: the same traced stretch goes on.
+                if (tip - *line.last().unwrap()).norm() > 0.25 * eps {
+                    line.push(tip);
                 }
-                Some(tip) => lines.push(vec![tip]),
-                None => break,
+            } else {
+                lines.push(vec![tip]);
+            }
+            // Head along the surface: the chord back over about one segment of contacts.
+            let line = lines.last().unwrap();
+            if let Some(back) = line.iter().rev().find(|&&p| (tip - p).norm() >= 0.5 * seg) {
+                let chord = (tip - *back).normalize();
+                if chord.dot(&v) > 0.0 {
+                    v = chord;
+                }
             }
         }
         let mut line = lines.pop().unwrap();
