@@ -1,7 +1,8 @@
 //! Where a physics run's pushing slide and jams come from: the planner drives the rig through a
 //! wrapper that charges each primitive with the instrument increments it caused.
 //!
-//! `cargo run --release --example slide_breakdown -- WORLD.toml [random:SEED]`
+//! `cargo run --release --example slide_breakdown -- WORLD.toml|random:SEED[:FAMILY]`
+//! (`IDEAL=1` for the ideal backend, `VERBOSE=1` for every primitive's outcome)
 
 use pullsense::config::Config;
 use pullsense::geometry::Vec2;
@@ -14,20 +15,37 @@ use pullsense::world::{Family, World, generate};
 use std::collections::BTreeMap;
 
 struct Charged {
-    rig: Rig,
+    rig: Box<dyn Instrumented>,
     by: BTreeMap<&'static str, (u64, f64, u64)>,
+}
+
+/// A probe whose instruments can be read (the rig's; zeros for the ideal backend).
+trait Instrumented: Probe {
+    fn counts(&self) -> pullsense::sim::Instruments;
+}
+
+impl Instrumented for Rig {
+    fn counts(&self) -> pullsense::sim::Instruments {
+        self.instruments()
+    }
+}
+
+impl Instrumented for pullsense::ideal::IdealProbe {
+    fn counts(&self) -> pullsense::sim::Instruments {
+        Default::default()
+    }
 }
 
 impl Charged {
     fn charge<T: std::fmt::Debug>(
         &mut self,
         name: &'static str,
-        f: impl FnOnce(&mut Rig) -> T,
+        f: impl FnOnce(&mut dyn Instrumented) -> T,
     ) -> T {
-        let before = self.rig.instruments();
-        let out = f(&mut self.rig);
+        let before = self.rig.counts();
+        let out = f(self.rig.as_mut());
         if std::env::var_os("VERBOSE").is_some() {
-            let s = Probe::sensors(&self.rig);
+            let s = self.rig.sensors();
             let brief = format!("{out:?}");
             println!(
                 "{name:<17} joint ({:.4}, {:.4}) angle {:.3} contacts {:?} -> {}",
@@ -41,7 +59,7 @@ impl Charged {
                 brief.split(", sensors").next().unwrap_or("")
             );
         }
-        let after = self.rig.instruments();
+        let after = self.rig.counts();
         let e = self.by.entry(name).or_default();
         e.0 += 1;
         e.1 += after.pushing_slide_m - before.pushing_slide_m;
@@ -52,10 +70,10 @@ impl Charged {
 
 impl Probe for Charged {
     fn arm(&self) -> &ArmGeometry {
-        Probe::arm(&self.rig)
+        self.rig.arm()
     }
     fn sensors(&self) -> &Sensors {
-        Probe::sensors(&self.rig)
+        self.rig.sensors()
     }
     fn insert(&mut self, d: f64) -> MotionOutcome {
         self.charge("insert", |r| r.insert(d))
@@ -90,11 +108,22 @@ impl Probe for Charged {
 fn main() {
     let arg = std::env::args().nth(1).expect("WORLD.toml or random:SEED");
     let world = match arg.strip_prefix("random:") {
-        Some(seed) => World::from_file(&generate(seed.parse().unwrap(), Family::Mixed)).unwrap(),
+        Some(spec) => {
+            let (seed, fam) = spec.split_once(':').unwrap_or((spec, "mixed"));
+            World::from_file(&generate(
+                seed.parse().unwrap(),
+                fam.parse::<Family>().unwrap(),
+            ))
+            .unwrap()
+        }
         None => World::from_toml_bytes(&std::fs::read(&arg).unwrap(), &arg).unwrap(),
     };
     let cfg = Config::default();
-    let rig = Rig::new(&world, &cfg.rig).unwrap();
+    let rig: Box<dyn Instrumented> = if std::env::var_os("IDEAL").is_some() {
+        Box::new(pullsense::ideal::IdealProbe::new(&world, &cfg.rig).unwrap())
+    } else {
+        Box::new(Rig::new(&world, &cfg.rig).unwrap())
+    };
     let mut p = Charged {
         rig,
         by: BTreeMap::new(),

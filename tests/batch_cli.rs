@@ -242,6 +242,7 @@ fn a_sweep_writes_rows_a_plot_and_the_recommended_band() {
             "--backend",
             "ideal",
         ])
+        .args(["--strategy", "pulling,naive"])
         .args([
             "--out",
             csv.to_str().unwrap(),
@@ -257,13 +258,22 @@ fn a_sweep_writes_rows_a_plot_and_the_recommended_band() {
         .lines()
         .map(String::from)
         .collect();
-    assert_eq!(rows.len(), 1 + 6, "header and one row per grid point");
-    assert!(rows[0].starts_with("mu_s,mu_k,tau0,runs,successes,success_rate,success_lo"));
-    assert!(rows[1].starts_with("0.3,0.24"), "{}", rows[1]);
+    assert_eq!(rows.len(), 1 + 12, "header and one row per grid point");
+    assert!(
+        rows[0].starts_with("strategy,mu_s,mu_k,tau0,runs,successes,success_rate,success_lo"),
+        "{}",
+        rows[0]
+    );
+    assert!(
+        rows[1].starts_with("pulling,0.3,0.24,0.2,2,"),
+        "{}",
+        rows[1]
+    );
+    assert!(rows[12].starts_with("naive,0.6,"), "{}", rows[12]);
     let plot = std::fs::read_to_string(&svg).unwrap();
     assert!(plot.starts_with("<svg") && plot.contains("tau0"));
     let stdout = text(&o.stdout);
-    assert_eq!(stdout.matches("fastest").count(), 1 + 2, "{stdout}");
+    assert_eq!(stdout.matches("fastest").count(), 1 + 4, "{stdout}");
     // The runs file is resumable: a second sweep with --resume runs nothing new.
     let again = Command::new(env!("CARGO_BIN_EXE_pullsense"))
         .args([
@@ -282,10 +292,11 @@ fn a_sweep_writes_rows_a_plot_and_the_recommended_band() {
             "--backend",
             "ideal",
         ])
+        .args(["--strategy", "pulling,naive"])
         .args(["--out", csv.to_str().unwrap(), "--resume"])
         .current_dir(common::root())
         .output()
         .unwrap();
-    assert!(text(&again.stderr).contains("12 of 12 runs already done"));
-    assert_eq!(std::fs::read_to_string(&csv).unwrap().lines().count(), 7);
+    assert!(text(&again.stderr).contains("24 of 24 runs already done"));
+    assert_eq!(std::fs::read_to_string(&csv).unwrap().lines().count(), 13);
 }

@@ -17,4 +17,4 @@ pub use runner::run_batch;
 pub use spec::{RandomSpec, random_worlds};
 pub use stats::{percentile, wilson_interval};
 pub use summary::Summary;
-pub use sweep::{Band, GridPoint, SweepRow, parse_list, recommend_bands, sweep_rows};
+pub use sweep::{Band, GridPoint, SweepRow, parse_list, recommend_bands, settings, sweep_rows};

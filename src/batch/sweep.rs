@@ -3,12 +3,14 @@
 
 use super::{BatchRecord, Summary};
 use crate::config::SuccessCriteria;
-use crate::eval::RunRecord;
+use crate::eval::{RunRecord, Strategy};
 use serde::{Deserialize, Serialize};
 
 /// One grid point.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct GridPoint {
+    /// The planner.
+    pub strategy: Strategy,
     /// Static friction.
     pub mu_s: f64,
     /// Kinetic friction.
@@ -66,6 +68,8 @@ fn round_sig(v: f64) -> f64 {
 /// One row of a sweep's CSV: a grid point and the summary of its runs.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SweepRow {
+    /// `pulling` or `naive`.
+    pub strategy: String,
     /// Static friction.
     pub mu_s: f64,
     /// Kinetic friction.
@@ -119,6 +123,7 @@ pub fn sweep_rows(
                 .collect();
             let s = Summary::of(&runs, success);
             SweepRow {
+                strategy: g.strategy.name().to_string(),
                 mu_s: g.mu_s,
                 mu_k: g.mu_k,
                 tau0: g.tau0,
@@ -140,9 +145,11 @@ pub fn sweep_rows(
         .collect()
 }
 
-/// The recommended reference torques of one friction setting.
+/// The recommended reference torques of one strategy and friction setting.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Band {
+    /// The strategy.
+    pub strategy: String,
     /// Static friction.
     pub mu_s: f64,
     /// Kinetic friction.
@@ -160,21 +167,29 @@ pub struct Band {
 /// Success within this of the best counts as as good (2 percentage points).
 pub const BAND_TOLERANCE: f64 = 0.02;
 
-/// Per friction setting (in order of first appearance): the `tau0` values within
-/// [`BAND_TOLERANCE`] of the best success rate, and the fastest of them.
-pub fn recommend_bands(rows: &[SweepRow]) -> Vec<Band> {
-    let mut settings: Vec<(f64, f64)> = Vec::new();
+/// The `(strategy, mu_s, mu_k)` settings of `rows`, in order of first appearance.
+pub fn settings(rows: &[SweepRow]) -> Vec<(String, f64, f64)> {
+    let mut out: Vec<(String, f64, f64)> = Vec::new();
     for r in rows {
-        if !settings.contains(&(r.mu_s, r.mu_k)) {
-            settings.push((r.mu_s, r.mu_k));
+        let key = (r.strategy.clone(), r.mu_s, r.mu_k);
+        if !out.contains(&key) {
+            out.push(key);
         }
     }
-    settings
+    out
+}
+
+/// Per strategy and friction setting (in order of first appearance): the `tau0` values within
+/// [`BAND_TOLERANCE`] of the best success rate, and the fastest of them.
+pub fn recommend_bands(rows: &[SweepRow]) -> Vec<Band> {
+    settings(rows)
         .into_iter()
-        .filter_map(|(mu_s, mu_k)| {
+        .filter_map(|(strategy, mu_s, mu_k)| {
             let mut mine: Vec<&SweepRow> = rows
                 .iter()
-                .filter(|r| r.mu_s == mu_s && r.mu_k == mu_k && r.runs > 0)
+                .filter(|r| {
+                    r.strategy == strategy && r.mu_s == mu_s && r.mu_k == mu_k && r.runs > 0
+                })
                 .collect();
             mine.sort_by(|a, b| a.tau0.total_cmp(&b.tau0));
             let best = mine.iter().map(|r| r.success_rate).fold(f64::NAN, f64::max);
@@ -186,6 +201,7 @@ pub fn recommend_bands(rows: &[SweepRow]) -> Vec<Band> {
                 .iter()
                 .min_by(|a, b| a.sim_time_mean_s.total_cmp(&b.sim_time_mean_s))?;
             Some(Band {
+                strategy,
                 mu_s,
                 mu_k,
                 best_rate: best,
@@ -226,6 +242,7 @@ mod tests {
 
     fn row(mu: f64, tau0: f64, rate: f64, sim: f64) -> SweepRow {
         SweepRow {
+            strategy: "pulling".to_string(),
             mu_s: mu,
             mu_k: mu,
             tau0,

@@ -35,9 +35,9 @@ pub struct SweepArgs {
     /// Probe backend: ideal or physics.
     #[arg(long, default_value = "physics")]
     backend: Backend,
-    /// Planner: pulling or naive.
-    #[arg(long, default_value = "pulling")]
-    strategy: Strategy,
+    /// Planners, comma-separated: pulling, naive (each is a dimension of the grid).
+    #[arg(long, default_value = "pulling", value_delimiter = ',')]
+    strategy: Vec<Strategy>,
     /// Worker threads; default: all cores.
     #[arg(long, default_value_t = 0)]
     threads: usize,
@@ -98,21 +98,26 @@ fn grid(args: &SweepArgs, config: &Config) -> anyhow::Result<Vec<GridPoint>> {
         }
     }
     let mut points = Vec::new();
-    for &(s, k) in &friction {
-        for &t in &tau0 {
-            let mut c = config.clone();
-            set(&mut c, Some(s), Some(k), Some(t));
-            c.validate().map_err(|e| {
-                bad(format!(
-                    "command line: grid point mu_s {s} mu_k {k} tau0 {t}: {}",
-                    flag_names(&e)
-                ))
-            })?;
-            points.push(GridPoint {
-                mu_s: s,
-                mu_k: k,
-                tau0: t,
-            });
+    let mut strategies = args.strategy.clone();
+    strategies.dedup();
+    for &strategy in &strategies {
+        for &(s, k) in &friction {
+            for &t in &tau0 {
+                let mut c = config.clone();
+                set(&mut c, Some(s), Some(k), Some(t));
+                c.validate().map_err(|e| {
+                    bad(format!(
+                        "command line: grid point mu_s {s} mu_k {k} tau0 {t}: {}",
+                        flag_names(&e)
+                    ))
+                })?;
+                points.push(GridPoint {
+                    strategy,
+                    mu_s: s,
+                    mu_k: k,
+                    tau0: t,
+                });
+            }
         }
     }
     Ok(points)
@@ -131,7 +136,7 @@ pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
         set(&mut c, Some(g.mu_s), Some(g.mu_k), Some(g.tau0));
         let settings = RunSettings {
             backend: args.backend,
-            strategy: args.strategy,
+            strategy: g.strategy,
             config: c,
             seed: args.seed,
         };
@@ -150,12 +155,11 @@ pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
         _ => Existing::Refuse,
     };
     println!(
-        "sweep: {} grid points × {} worlds = {} runs ({} backend, {} strategy); runs → {}",
+        "sweep: {} grid points × {} worlds = {} runs ({} backend); runs → {}",
         points.len(),
         n,
         jobs.len(),
         args.backend.name(),
-        args.strategy.name(),
         runs_path.display()
     );
     if args.backend == Backend::Ideal {
@@ -178,12 +182,24 @@ pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
     let text = String::from_utf8(w.into_inner().context("writing CSV")?)?;
     write_text(&args.out, &text)?;
     println!(
-        "{:>6} {:>6} {:>7} {:>6} {:>15} {:>8} {:>9} {:>7} {:>9}",
-        "mu_s", "mu_k", "tau0", "runs", "success (CI)", "cov", "slide mm", "jams", "sim s"
+        "{:>8} {:>6} {:>6} {:>7} {:>6} {:>17} {:>8} {:>8} {:>9} {:>7} {:>7} {:>9}",
+        "strategy",
+        "mu_s",
+        "mu_k",
+        "tau0",
+        "runs",
+        "success (95% CI)",
+        "cov",
+        "cov p5",
+        "slide mm",
+        "jams",
+        "st-sl",
+        "sim s"
     );
     for r in &rows {
         println!(
-            "{:>6} {:>6} {:>7} {:>6} {:>5.1}% ({:>2.0}–{:>3.0}) {:>8.3} {:>9.2} {:>7.2} {:>9.1}",
+            "{:>8} {:>6} {:>6} {:>7} {:>6} {:>5.1}% ({:>3.0}–{:>3.0}%) {:>8.3} {:>8.3} {:>9.2} {:>7.2} {:>7.2} {:>9.1}",
+            r.strategy,
             r.mu_s,
             r.mu_k,
             r.tau0,
@@ -192,8 +208,10 @@ pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
             100.0 * r.success_lo,
             100.0 * r.success_hi,
             r.coverage_mean,
+            r.coverage_p5,
             1e3 * r.pushing_slide_mean_m,
             r.jams_mean,
+            r.stick_slip_mean,
             r.sim_time_mean_s
         );
     }
@@ -203,7 +221,8 @@ pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
     for b in recommend_bands(&rows) {
         let within: Vec<String> = b.tau0_within.iter().map(|t| format!("{t}")).collect();
         println!(
-            "  mu_s {} mu_k {}: best {:.1}%; tau0 in {{{}}}; fastest {} N·m ({:.1} s sim per run)",
+            "  {} mu_s {} mu_k {}: best {:.1}%; tau0 in {{{}}}; fastest {} N·m ({:.1} s sim per run)",
+            b.strategy,
             b.mu_s,
             b.mu_k,
             100.0 * b.best_rate,
@@ -215,10 +234,9 @@ pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
     println!("  wrote {}", args.out.display());
     if let Some(path) = &args.plot {
         let title = format!(
-            "pullsense sweep: {} worlds, {} backend, {} strategy",
+            "pullsense sweep: {} worlds, {} backend",
             n,
             args.backend.name(),
-            args.strategy.name()
         );
         let svg = render_sweep(&rows, &title).map_err(anyhow::Error::msg)?;
         write_text(path, &svg)?;

@@ -193,7 +193,9 @@ impl Solid {
             let f = i as f64 / steps as f64;
             let j = from.0 + (to.0 - from.0) * f;
             let a = from.1 + da * f;
-            !self.penetrates(j, j + unit(a) * len) && self.contacts(j, j + unit(a) * len).is_empty()
+            // The start may touch (moving off a contact is free); nothing after it may.
+            !self.penetrates(j, j + unit(a) * len)
+                && (i == 0 || self.contacts(j, j + unit(a) * len).is_empty())
         })
     }
 }

@@ -333,20 +333,32 @@ impl Run<'_> {
         let d = (lid.b - lid.a).normalize();
         let up = Vec2::new(-d.y, d.x);
         let height = |p: Vec2| (p - lid.a).dot(&up);
-        let s = self.probe.sensors().clone();
-        let tip = s.joint_pos + s.probe_dir * l;
         let mut ok = true;
-        if height(tip) < clear || height(s.joint_pos) < l + clear {
-            // Retract along the probe, then rise along the lid's normal.
-            let retract = if s.probe_dir.dot(&up) < -1e-3 {
-                ((clear - height(tip)) / -s.probe_dir.dot(&up)).max(0.0)
-            } else {
-                0.0
+        // Get clear: retract along the probe until the tip is above the lid's line, then rise
+        // along the lid's normal. A probe left lying almost flat after a trace may have no room
+        // behind it, or its tip on a wall a rise drags it along: then rise without retracting,
+        // or back off by the clearance first, whichever is free.
+        for attempt in 0..3 {
+            let s = self.probe.sensors().clone();
+            let tip = s.joint_pos + s.probe_dir * l;
+            if height(tip) >= clear && height(s.joint_pos) >= l + clear {
+                break;
+            }
+            let retract = match attempt {
+                0 if s.probe_dir.dot(&up) < -1e-3 => {
+                    ((clear - height(tip)) / -s.probe_dir.dot(&up)).max(0.0)
+                }
+                0 | 1 => 0.0,
+                _ => clear,
             };
             let after = s.joint_pos - s.probe_dir * retract;
             let high = after + up * (l + clear - height(after)).max(0.0);
-            ok &= self.probe.move_free(retract, high, s.probe_angle()).end == MotionEnd::Limit;
+            let end = self.probe.move_free(retract, high, s.probe_angle()).end;
             self.note();
+            ok = end == MotionEnd::Limit;
+            if ok {
+                break;
+            }
         }
         let now = self.probe.sensors().joint_pos;
         let cruise = (l + clear).max(height(now));

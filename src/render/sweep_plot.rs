@@ -1,7 +1,7 @@
 //! The sweep picture: success rate (with its 95% interval) and simulated time per run against
 //! `tau0`, one line per friction setting.
 
-use crate::batch::SweepRow;
+use crate::batch::{SweepRow, settings};
 use plotters::prelude::*;
 
 const PALETTE: [RGBColor; 8] = [
@@ -33,12 +33,7 @@ fn draw(root: &Area<'_>, rows: &[SweepRow], title: &str) -> Result<(), Box<dyn s
     root.fill(&WHITE)?;
     let root = root.titled(title, ("sans-serif", 20))?;
     let (top, bottom) = root.split_vertically(400);
-    let mut settings: Vec<(f64, f64)> = Vec::new();
-    for r in rows {
-        if !settings.contains(&(r.mu_s, r.mu_k)) {
-            settings.push((r.mu_s, r.mu_k));
-        }
-    }
+    let settings = settings(rows);
     let (t_lo, t_hi) = rows
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), r| {
@@ -53,10 +48,10 @@ fn draw(root: &Area<'_>, rows: &[SweepRow], title: &str) -> Result<(), Box<dyn s
         .fold(0.0, f64::max)
         .max(1.0)
         * 1.1;
-    let series = |mu: (f64, f64)| {
+    let series = |key: &(String, f64, f64)| {
         let mut v: Vec<&SweepRow> = rows
             .iter()
-            .filter(|r| (r.mu_s, r.mu_k) == mu && r.runs > 0)
+            .filter(|r| r.strategy == key.0 && (r.mu_s, r.mu_k) == (key.1, key.2) && r.runs > 0)
             .collect();
         v.sort_by(|a, b| a.tau0.total_cmp(&b.tau0));
         v
@@ -72,15 +67,15 @@ fn draw(root: &Area<'_>, rows: &[SweepRow], title: &str) -> Result<(), Box<dyn s
         .x_desc("tau0 (N·m)")
         .y_desc("success rate (95% Wilson interval)")
         .draw()?;
-    for (i, &mu) in settings.iter().enumerate() {
+    for (i, key) in settings.iter().enumerate() {
         let c = PALETTE[i % PALETTE.len()];
-        let pts = series(mu);
+        let pts = series(key);
         chart
             .draw_series(LineSeries::new(
                 pts.iter().map(|r| (r.tau0, r.success_rate)),
                 c.stroke_width(2),
             ))?
-            .label(format!("mu_s {} mu_k {}", mu.0, mu.1))
+            .label(format!("{} mu_s {} mu_k {}", key.0, key.1, key.2))
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
         chart.draw_series(pts.iter().map(|r| {
             ErrorBar::new_vertical(r.tau0, r.success_lo, r.success_rate, r.success_hi, c, 6)
@@ -107,9 +102,9 @@ fn draw(root: &Area<'_>, rows: &[SweepRow], title: &str) -> Result<(), Box<dyn s
         .x_desc("tau0 (N·m)")
         .y_desc("simulated time per run (s)")
         .draw()?;
-    for (i, &mu) in settings.iter().enumerate() {
+    for (i, key) in settings.iter().enumerate() {
         let c = PALETTE[i % PALETTE.len()];
-        let pts = series(mu);
+        let pts = series(key);
         chart.draw_series(LineSeries::new(
             pts.iter().map(|r| (r.tau0, r.sim_time_mean_s)),
             c.stroke_width(2),

@@ -17,6 +17,8 @@ const SETTLE_S: f64 = 0.5;
 const RELEASE_ANGLE_RAD: f64 = 0.02;
 /// Angle error at which a swing counts as blocked, radians.
 const BLOCK_ANGLE_RAD: f64 = 0.15;
+/// Travel within which a free move that starts touching must come off the contact, metres.
+const LEAVE_M: f64 = 0.003;
 /// Longest an insertion's preload waits, beyond its own time, for the touch to hold, seconds.
 const PRELOAD_SETTLE_S: f64 = 0.3;
 /// Steps in a row the touch must hold to end the preload.
@@ -293,6 +295,9 @@ impl Probe for Rig {
             Vec2::zeros()
         };
         let mut end = MotionEnd::Limit;
+        // A move that starts touching may move off the contact: it counts only once the probe
+        // has been free, or if it still touches after LEAVE_M of travel.
+        let mut leaving = Rig::sensors(self).in_contact();
         for i in 1..=n {
             let f = i as f64 / n as f64;
             let vel = if i < n {
@@ -305,7 +310,10 @@ impl Probe for Rig {
                 target_vel: vel,
                 end: EndGoal::Angle(a1 + da * f),
             });
-            if Rig::sensors(self).in_contact() {
+            let s = Rig::sensors(self);
+            if !s.in_contact() {
+                leaving = false;
+            } else if !leaving || (s.joint_pos - p1).norm() > LEAVE_M {
                 end = MotionEnd::Contact;
                 break;
             }
