@@ -157,7 +157,9 @@ pub fn explore(
         let lid = Segment::new(a0, b0);
         let mut stack = vec![Area::lid(a0, b0)];
         let mut processed = 0;
-        while let Some(area) = stack.pop() {
+        // Widest area first: the large unknown stretches are explored before the budget can
+        // go into a corner that keeps splitting into slivers (ties: the latest registered).
+        while let Some(area) = pop_widest(&mut stack) {
             if run.over_budget() || processed >= run.cfg.max_areas {
                 stack.push(area);
                 run.out.unknown.append(&mut stack);
@@ -169,6 +171,18 @@ pub fn explore(
         }
     }
     run.out
+}
+
+/// Remove and return the widest area (by chord), the latest registered among equals.
+fn pop_widest(stack: &mut Vec<Area>) -> Option<Area> {
+    let i = (0..stack.len()).rev().max_by(|&i, &j| {
+        stack[i]
+            .width()
+            .partial_cmp(&stack[j].width())
+            .unwrap_or(std::cmp::Ordering::Equal)
+            .then(i.cmp(&j))
+    })?;
+    Some(stack.remove(i))
 }
 
 impl Run<'_> {
