@@ -15,6 +15,6 @@ mod sweep;
 pub use job::{BatchJob, BatchRecord};
 pub use runner::run_batch;
 pub use spec::{RandomSpec, random_worlds};
-pub use stats::{percentile, wilson_interval};
+pub use stats::{percentile, round_sig, wilson_interval};
 pub use summary::Summary;
 pub use sweep::{Band, GridPoint, SweepRow, parse_list, recommend_bands, settings, sweep_rows};

@@ -1,7 +1,7 @@
 //! Sweeps: a grid of friction settings and reference torques over a set of worlds, one summary
 //! row per grid point, and the recommended `tau0` band per friction setting.
 
-use super::{BatchRecord, Summary};
+use super::{BatchRecord, Summary, round_sig};
 use crate::config::SuccessCriteria;
 use crate::eval::{RunRecord, Strategy};
 use serde::{Deserialize, Serialize};
@@ -55,14 +55,6 @@ pub fn parse_list(text: &str) -> Result<Vec<f64>, String> {
         return Err(format!("`{text}` holds no value"));
     }
     Ok(values)
-}
-
-fn round_sig(v: f64) -> f64 {
-    if v == 0.0 || !v.is_finite() {
-        return v;
-    }
-    let scale = 10f64.powi(11 - v.abs().log10().floor() as i32);
-    (v * scale).round() / scale
 }
 
 /// One row of a sweep's CSV: a grid point and the summary of its runs.

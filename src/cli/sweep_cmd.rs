@@ -8,7 +8,7 @@ use super::results_file::Existing;
 use super::world_spec;
 use anyhow::Context;
 use clap::Args;
-use pullsense::batch::{BatchJob, GridPoint, parse_list, recommend_bands, sweep_rows};
+use pullsense::batch::{BatchJob, GridPoint, parse_list, recommend_bands, round_sig, sweep_rows};
 use pullsense::config::Config;
 use pullsense::eval::{Backend, RunSettings, Strategy};
 use pullsense::render::render_sweep;
@@ -94,7 +94,7 @@ fn grid(args: &SweepArgs, config: &Config) -> anyhow::Result<Vec<GridPoint>> {
                     "command line: --mu-ratio: {r} is outside 0..=1 (rule: mu_k <= mu_s)"
                 )));
             }
-            friction.extend(mu_s.iter().map(|&s| (s, s * r)));
+            friction.extend(mu_s.iter().map(|&s| (s, round_sig(s * r))));
         }
     }
     let mut points = Vec::new();

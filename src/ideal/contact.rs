@@ -18,6 +18,9 @@ pub struct Hit {
 pub struct Solid {
     poly: Vec<Vec2>,
     edges: Vec<Segment>,
+    /// The polygon's bounding box, grown by `TOUCH_M`: a probe wholly outside it is free.
+    lo: Vec2,
+    hi: Vec2,
 }
 
 /// Contacts within this distance of the tip are tip contacts, metres.
@@ -33,14 +36,36 @@ impl Solid {
         let edges = (0..n)
             .map(|i| Segment::new(poly[i], poly[(i + 1) % n]))
             .collect();
+        let grow = Vec2::new(TOUCH_M, TOUCH_M) * 2.0;
+        let lo = poly
+            .iter()
+            .fold(Vec2::repeat(f64::INFINITY), |m, p| m.inf(p))
+            - grow;
+        let hi = poly
+            .iter()
+            .fold(Vec2::repeat(f64::NEG_INFINITY), |m, p| m.sup(p))
+            + grow;
         Solid {
             poly: poly.to_vec(),
             edges,
+            lo,
+            hi,
         }
+    }
+
+    /// Whether the segment `a → b` lies wholly outside the (grown) bounding box.
+    fn clear_of_box(&self, a: Vec2, b: Vec2) -> bool {
+        a.x.max(b.x) < self.lo.x
+            || a.x.min(b.x) > self.hi.x
+            || a.y.max(b.y) < self.lo.y
+            || a.y.min(b.y) > self.hi.y
     }
 
     /// Whether the segment `a → b` enters the solid's interior (touching is not entering).
     pub fn penetrates(&self, a: Vec2, b: Vec2) -> bool {
+        if self.clear_of_box(a, b) {
+            return false;
+        }
         let probe = Segment::new(a, b);
         let inside = |p: Vec2| {
             point_in_polygon(&self.poly, p) && self.edges.iter().all(|e| e.distance_to(p) > TOUCH_M)
@@ -73,6 +98,9 @@ impl Solid {
 
     /// The contacts of the segment `joint → tip` (points of the environment within [`TOUCH_M`]).
     pub fn contacts(&self, joint: Vec2, tip: Vec2) -> Vec<Hit> {
+        if self.clear_of_box(joint, tip) {
+            return Vec::new();
+        }
         let probe = Segment::new(joint, tip);
         let d = tip - joint;
         let len = d.norm();

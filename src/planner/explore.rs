@@ -88,6 +88,8 @@ pub struct PlannerCounters {
     pub w2_closures: u64,
     /// Areas verified non-reachable (`W3`).
     pub w3_verdicts: u64,
+    /// Areas split at a point the probe's side touched when no pass reached them with the tip.
+    pub side_splits: u64,
 }
 
 /// The planner's output: only what it sensed and decided.
@@ -284,25 +286,48 @@ impl Run<'_> {
             tries.push((lid.at(f), lid.at(f) + down, false));
         }
         let mut first = None;
+        let mut side_hit = None;
         for (on_lid, aim, theorem) in tries {
             if (aim - on_lid).norm() < 1e-9 {
                 continue;
             }
             let dir = (aim - on_lid).normalize();
             let end_tol = 0.02 * self.eps;
-            if let Some(p) = self.pass(lid, on_lid, dir)
-                && (p.contact - area.a).norm() > end_tol
-                && (p.contact - area.b).norm() > end_tol
-                && (theorem || self.inside(&area, p.contact))
-            {
-                first = Some(p);
-                break;
+            let clear_of_ends = |p: &Posture| {
+                (p.contact - area.a).norm() > end_tol && (p.contact - area.b).norm() > end_tol
+            };
+            match self.pass(lid, on_lid, dir) {
+                Some(p) if clear_of_ends(&p) && (theorem || self.on_contour(&area, p.contact)) => {
+                    first = Some(p);
+                    break;
+                }
+                Some(_) => {}
+                None => {
+                    // The probe's side met the area's own contour: a sensed point of it.
+                    if side_hit.is_none()
+                        && let Some(p) = self.side_contact()
+                        && clear_of_ends(&p)
+                        && self.on_contour(&area, p.contact)
+                    {
+                        side_hit = Some(p);
+                    }
+                }
             }
             if self.over_budget() {
                 break;
             }
         }
         let Some(first) = first else {
+            if let Some(p) = side_hit {
+                // No tip reached the area, but the probe's side touched its contour: that point
+                // is known (W1) and splits the area in two smaller ones.
+                self.out.counters.side_splits += 1;
+                self.out.w1.push(vec![p.contact]);
+                let (l, r) = area.split(p);
+                self.push_area(r, stack);
+                self.push_area(l, stack);
+                return;
+            }
             self.out.w3.push([area.a, area.b]);
             self.out.counters.w3_verdicts += 1;
             return;
@@ -423,6 +448,19 @@ impl Run<'_> {
             joint: s.joint_pos,
             contact: tip,
         })
+    }
+
+    /// After a pass that ended on the probe's side: the side contact nearest the tip.
+    fn side_contact(&self) -> Option<Posture> {
+        let s = self.probe.sensors();
+        s.contacts
+            .iter()
+            .filter(|c| c.face != crate::probe::Face::Tip)
+            .max_by(|a, b| a.s_m.total_cmp(&b.s_m))
+            .map(|c| Posture {
+                joint: s.joint_pos,
+                contact: s.point_at(c.s_m),
+            })
     }
 
     /// Swing–divide–insert until the tip converges; returns the final posture and state.
@@ -638,18 +676,17 @@ impl Run<'_> {
         );
         self.out.counters.traces += 1;
         self.note();
+        let fin_posture = self.end_posture(area, dest);
+        if why == Stop::Reached {
+            // The tip is at P_fin: the traced stretch ends there.
+            line.push(fin);
+        }
         if line.len() >= 2 {
             self.out.w1.push(line);
         }
-        let fin_posture = self.end_posture(area, dest);
         match why {
             Stop::Reached => {
                 self.out.counters.case1 += 1;
-                if let Some(w) = self.out.w1.last_mut() {
-                    w.push(fin);
-                } else {
-                    self.out.w1.push(vec![last.contact, fin]);
-                }
             }
             Stop::Jump(Some(second)) if self.inside(area, second.contact) => {
                 // Case 2-1: register (P1st, P2nd) and keep tracing from P2nd.
@@ -683,6 +720,21 @@ impl Run<'_> {
                 self.push_area(Area::register(dest, last, fin_posture), stack);
             }
         }
+    }
+
+    /// Whether a pass's contact can be on the area's own contour: between the chord's ends, on
+    /// the chord (a straight stretch of contour lies along it) or beyond it, and not an end.
+    /// A point of the solid touching the chord between its ends is a point of the contour.
+    fn on_contour(&self, area: &Area, p: Vec2) -> bool {
+        let d = area.b - area.a;
+        let len = d.norm();
+        let along = (p - area.a).dot(&d) / len;
+        let below = -cross(d, p - area.a) / len;
+        below > -0.5 * self.eps
+            && along > 0.0
+            && along < len
+            && !self.same(p, area.a)
+            && !self.same(p, area.b)
     }
 
     /// Whether a contact lies on the area's own contour (`Int(AB)`): on the solid side of its
