@@ -3,7 +3,7 @@
 //! - `explore/ideal/*`: the pulling planner on the ideal backend, exploration only (no oracle,
 //!   no scoring), on two hand-made worlds.
 //! - `explore/physics/*`: the same on the rapier rig (rig construction included).
-//! - `batch/threads/N`: a batch of 16 generated `pits` worlds on the ideal backend through
+//! - `batch/threads/N`: a batch of 64 generated `pits` worlds on the ideal backend through
 //!   `run_batch` (exploration + oracle + scoring per run) on 1 and on 2 threads; parallel
 //!   efficiency = time(1) / (2 · time(2)).
 
@@ -65,7 +65,7 @@ fn exploration(c: &mut Criterion) {
 
 fn batch(c: &mut Criterion) {
     let worlds = random_worlds(RandomSpec {
-        count: 16,
+        count: 64,
         family: Family::Pits,
         seed: 0,
     });
