@@ -70,7 +70,7 @@ pub fn execute(exec: Execution<'_>) -> anyhow::Result<Vec<BatchRecord>> {
     let bar = ProgressBar::with_draw_target(Some(todo as u64), ProgressDrawTarget::stderr());
     bar.set_style(
         ProgressStyle::with_template(
-            "{bar:32} {pos}/{len} runs  {per_sec}  elapsed {elapsed_precise}  ETA {eta_precise}  {msg}",
+            "{bar:24} {pos}/{len} runs  {per_sec}  elapsed {elapsed}  ETA {eta}  {wide_msg}",
         )
         .expect("valid template"),
     );
