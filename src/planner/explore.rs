@@ -292,7 +292,9 @@ impl Run<'_> {
                 continue;
             }
             let dir = (aim - on_lid).normalize();
-            let end_tol = 0.02 * self.eps;
+            // A contact counts only if it is a new point: not the same point as either end
+            // (otherwise a split there, or the escape's, would hand back the same area).
+            let end_tol = self.cfg.same_point_eps_frac * self.eps;
             let clear_of_ends = |p: &Posture| {
                 (p.contact - area.a).norm() > end_tol && (p.contact - area.b).norm() > end_tol
             };
