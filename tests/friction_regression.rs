@@ -5,11 +5,11 @@
 //! `pullsense batch --worlds worlds/v-groove.toml worlds/round-bowl.toml worlds/sawtooth.toml
 //! worlds/fig17-pit.toml random:1@5 random:1@9 random:1@12 --mu-s S --mu-k K`):
 //! - every pulling run complete (measured: all 28);
-//! - coverage >= 0.95 (measured min 0.973, random-mixed-12 at (1.0, 0.8));
+//! - coverage >= 0.95 (measured min 0.995, random-mixed-12 at (0.2, 0.2));
 //! - pushing slide <= 1 mm (measured max 0.43 mm) and no jam (measured 0);
 //! - shape error max <= 2 mm (measured max 1.19 mm);
 //! - the naive baseline at the highest friction covers less than half of what pulling covers
-//!   (measured mean coverage 0.04 vs 0.99).
+//!   (measured mean coverage 0.04 vs 1.00).
 
 mod common;
 
