@@ -73,15 +73,7 @@ fn batch(c: &mut Criterion) {
         backend: Backend::Ideal,
         ..Default::default()
     };
-    let jobs: Vec<BatchJob> = worlds
-        .into_iter()
-        .enumerate()
-        .map(|(i, w)| BatchJob {
-            index: i as u64,
-            world: Arc::new(w),
-            settings: settings.clone(),
-        })
-        .collect();
+    let jobs = BatchJob::for_worlds(worlds.into_iter().map(Arc::new), &settings);
     let mut g = c.benchmark_group("batch/threads");
     g.sample_size(10)
         .throughput(Throughput::Elements(jobs.len() as u64));

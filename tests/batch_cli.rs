@@ -3,20 +3,11 @@
 
 mod common;
 
+use common::{run, text};
+
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_pullsense"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
 
 fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("pullsense-test-{}-{name}", std::process::id()));
@@ -221,11 +212,9 @@ fn a_run_that_fails_is_a_record_and_the_exit_code_says_so() {
     );
 }
 
-#[test]
-fn a_sweep_writes_rows_a_plot_and_the_recommended_band() {
-    let dir = scratch("sweep");
-    let (csv, svg) = (dir.join("s.csv"), dir.join("s.svg"));
-    let o = Command::new(env!("CARGO_BIN_EXE_pullsense"))
+/// A small ideal sweep (2 friction settings × 3 torques × 2 strategies over 2 worlds), plus `extra`.
+fn sweep(extra: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_pullsense"))
         .args([
             "sweep",
             "--mu-s",
@@ -235,23 +224,24 @@ fn a_sweep_writes_rows_a_plot_and_the_recommended_band() {
             "--tau0",
             "0.2:0.4:3",
         ])
-        .args([
-            "--worlds",
-            "worlds/v-groove.toml",
-            "worlds/round-bowl.toml",
-            "--backend",
-            "ideal",
-        ])
-        .args(["--strategy", "pulling,naive"])
-        .args([
-            "--out",
-            csv.to_str().unwrap(),
-            "--plot",
-            svg.to_str().unwrap(),
-        ])
+        .args(["--worlds", "worlds/v-groove.toml", "worlds/round-bowl.toml"])
+        .args(["--backend", "ideal", "--strategy", "pulling,naive"])
+        .args(extra)
         .current_dir(common::root())
         .output()
-        .unwrap();
+        .unwrap()
+}
+
+#[test]
+fn a_sweep_writes_rows_a_plot_and_the_recommended_band() {
+    let dir = scratch("sweep");
+    let (csv, svg) = (dir.join("s.csv"), dir.join("s.svg"));
+    let o = sweep(&[
+        "--out",
+        csv.to_str().unwrap(),
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
     let rows: Vec<String> = std::fs::read_to_string(&csv)
         .unwrap()
@@ -275,28 +265,7 @@ fn a_sweep_writes_rows_a_plot_and_the_recommended_band() {
     let stdout = text(&o.stdout);
     assert_eq!(stdout.matches("fastest").count(), 1 + 4, "{stdout}");
     // The runs file is resumable: a second sweep with --resume runs nothing new.
-    let again = Command::new(env!("CARGO_BIN_EXE_pullsense"))
-        .args([
-            "sweep",
-            "--mu-s",
-            "0.3,0.6",
-            "--mu-ratio",
-            "0.8",
-            "--tau0",
-            "0.2:0.4:3",
-        ])
-        .args([
-            "--worlds",
-            "worlds/v-groove.toml",
-            "worlds/round-bowl.toml",
-            "--backend",
-            "ideal",
-        ])
-        .args(["--strategy", "pulling,naive"])
-        .args(["--out", csv.to_str().unwrap(), "--resume"])
-        .current_dir(common::root())
-        .output()
-        .unwrap();
+    let again = sweep(&["--out", csv.to_str().unwrap(), "--resume"]);
     assert!(text(&again.stderr).contains("24 of 24 runs already done"));
     assert_eq!(std::fs::read_to_string(&csv).unwrap().lines().count(), 13);
 }

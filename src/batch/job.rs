@@ -16,6 +16,24 @@ pub struct BatchJob {
     pub settings: RunSettings,
 }
 
+impl BatchJob {
+    /// One job per world, all with `settings`, indexed in order from 0.
+    pub fn for_worlds(
+        worlds: impl IntoIterator<Item = Arc<World>>,
+        settings: &RunSettings,
+    ) -> Vec<BatchJob> {
+        worlds
+            .into_iter()
+            .enumerate()
+            .map(|(i, world)| BatchJob {
+                index: i as u64,
+                world,
+                settings: settings.clone(),
+            })
+            .collect()
+    }
+}
+
 /// One line of a batch file: the `pullsense run --json` record plus its `index`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct BatchRecord {

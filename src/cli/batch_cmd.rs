@@ -1,13 +1,13 @@
 //! `pullsense batch`: many worlds in parallel, one JSON line per finished run, then a summary.
 
-use super::overrides::FrictionArgs;
+use super::overrides::{FrictionArgs, PlanArgs, ResumeArgs};
 use super::results_file::{Existing, ResultsFile};
 use super::world_spec;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use pullsense::batch::{BatchJob, BatchRecord, Summary, run_batch};
 use pullsense::config::Config;
-use pullsense::eval::{Backend, RunSettings, Strategy};
+use pullsense::eval::RunSettings;
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 
@@ -17,12 +17,8 @@ pub struct BatchArgs {
     /// seed..seed+N, family pits|undercut|mixed, default mixed@0).
     #[arg(long, num_args = 1.., required = true, value_name = "SPEC")]
     worlds: Vec<String>,
-    /// Probe backend: ideal (exact geometry) or physics (the rapier rig).
-    #[arg(long, default_value = "physics")]
-    backend: Backend,
-    /// Planner: pulling (Kaneko–Tsuji) or naive (the pushing baseline of Fig. 2(a)).
-    #[arg(long, default_value = "pulling")]
-    strategy: Strategy,
+    #[command(flatten)]
+    plan: PlanArgs,
     #[command(flatten)]
     friction: FrictionArgs,
     /// Worker threads (each run is single-threaded); default: all cores.
@@ -34,12 +30,8 @@ pub struct BatchArgs {
     /// Results file: one run record per line (JSON), flushed as each run finishes.
     #[arg(long, value_name = "FILE")]
     out: PathBuf,
-    /// Keep the records already in --out and run only the missing ones.
-    #[arg(long, conflicts_with = "overwrite")]
-    resume: bool,
-    /// Replace an --out that already holds results.
-    #[arg(long)]
-    overwrite: bool,
+    #[command(flatten)]
+    resume: ResumeArgs,
 }
 
 /// How a set of jobs is run from the command line.
@@ -130,25 +122,13 @@ pub fn run(args: BatchArgs, config: &Config) -> anyhow::Result<i32> {
     let config = args.friction.apply(config)?;
     let worlds = world_spec::expand(&args.worlds)?;
     let settings = RunSettings {
-        backend: args.backend,
-        strategy: args.strategy,
+        backend: args.plan.backend,
+        strategy: args.plan.strategy,
         config: config.clone(),
         seed: args.seed,
     };
-    let jobs: Vec<BatchJob> = worlds
-        .into_iter()
-        .enumerate()
-        .map(|(i, w)| BatchJob {
-            index: i as u64,
-            world: Arc::new(w),
-            settings: settings.clone(),
-        })
-        .collect();
-    let existing = match (args.resume, args.overwrite) {
-        (true, _) => Existing::Resume,
-        (_, true) => Existing::Overwrite,
-        _ => Existing::Refuse,
-    };
+    let jobs = BatchJob::for_worlds(worlds.into_iter().map(Arc::new), &settings);
+    let existing = args.resume.existing();
     let t0 = std::time::Instant::now();
     let records = execute(Execution {
         jobs: &jobs,
@@ -161,8 +141,8 @@ pub fn run(args: BatchArgs, config: &Config) -> anyhow::Result<i32> {
     println!(
         "batch: {} runs, {} backend, {} strategy, mu_s {} mu_k {} tau0 {} N·m → {}",
         runs.len(),
-        args.backend.name(),
-        args.strategy.name(),
+        args.plan.backend.name(),
+        args.plan.strategy.name(),
         config.rig.mu_s,
         config.rig.mu_k,
         config.rig.tau0_nm,

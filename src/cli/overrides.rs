@@ -1,8 +1,39 @@
 //! Command-line overrides of the friction and the reference torque, shared by `run` and `batch`.
 
 use super::io::bad;
+use super::results_file::Existing;
 use clap::Args;
 use pullsense::config::Config;
+use pullsense::eval::{Backend, Strategy};
+
+/// `--backend`, `--strategy`: what drives the runs of `run` and `batch`.
+#[derive(Debug, Clone, Args)]
+pub struct PlanArgs {
+    /// Probe backend: ideal (exact geometry) or physics (the rapier rig).
+    #[arg(long, default_value = "physics")]
+    pub backend: Backend,
+    /// Planner: pulling (Kaneko–Tsuji) or naive (the pushing baseline of Fig. 2(a)).
+    #[arg(long, default_value = "pulling")]
+    pub strategy: Strategy,
+}
+
+/// `--resume`, `--overwrite`: what `batch` and `sweep` do with an existing results file.
+#[derive(Debug, Clone, Args)]
+pub struct ResumeArgs {
+    /// Keep the runs already in the results file and run only the missing ones.
+    #[arg(long, conflicts_with = "overwrite")]
+    pub resume: bool,
+    /// Replace a results file that already holds runs.
+    #[arg(long)]
+    pub overwrite: bool,
+}
+
+impl ResumeArgs {
+    /// The policy for the results file.
+    pub fn existing(&self) -> Existing {
+        Existing::from_flags(self.resume, self.overwrite)
+    }
+}
 
 /// `--mu-s`, `--mu-k`, `--tau0`.
 #[derive(Debug, Clone, Args)]

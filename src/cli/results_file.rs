@@ -29,6 +29,17 @@ pub enum Existing {
     Overwrite,
 }
 
+impl Existing {
+    /// From the `--resume` and `--overwrite` flags (clap keeps them exclusive).
+    pub fn from_flags(resume: bool, overwrite: bool) -> Existing {
+        match (resume, overwrite) {
+            (true, _) => Existing::Resume,
+            (_, true) => Existing::Overwrite,
+            _ => Existing::Refuse,
+        }
+    }
+}
+
 impl ResultsFile {
     /// Open `path` for `jobs`. On resume, every record must belong to this batch (same index,
     /// world, backend, strategy, friction and torque); a torn last line from a kill is dropped.

@@ -1,10 +1,10 @@
 //! `pullsense run`: explore one world and report.
 
 use super::io::{load_world, write_text};
-use super::overrides::FrictionArgs;
+use super::overrides::{FrictionArgs, PlanArgs};
 use clap::Args;
 use pullsense::config::Config;
-use pullsense::eval::{Backend, RunSettings, Strategy, run_world};
+use pullsense::eval::{RunSettings, run_world};
 use pullsense::render::render_exploration;
 use std::path::PathBuf;
 
@@ -12,12 +12,8 @@ use std::path::PathBuf;
 pub struct RunArgs {
     /// World file.
     file: PathBuf,
-    /// Probe backend: ideal (exact geometry) or physics (the rapier rig).
-    #[arg(long, default_value = "physics")]
-    backend: Backend,
-    /// Planner: pulling (Kaneko–Tsuji) or naive (the pushing baseline of Fig. 2(a)).
-    #[arg(long, default_value = "pulling")]
-    strategy: Strategy,
+    #[command(flatten)]
+    plan: PlanArgs,
     #[command(flatten)]
     friction: FrictionArgs,
     /// Write the run record as JSON.
@@ -35,8 +31,8 @@ pub fn run(args: RunArgs, config: &Config) -> anyhow::Result<i32> {
     let config = args.friction.apply(config)?;
     let world = load_world(&args.file)?;
     let settings = RunSettings {
-        backend: args.backend,
-        strategy: args.strategy,
+        backend: args.plan.backend,
+        strategy: args.plan.strategy,
         config: config.clone(),
         seed: args.seed,
     };

@@ -3,8 +3,7 @@
 
 use super::batch_cmd::{Execution, execute, report_failures};
 use super::io::{bad, write_text};
-use super::overrides::{flag_names, set};
-use super::results_file::Existing;
+use super::overrides::{ResumeArgs, flag_names, set};
 use super::world_spec;
 use anyhow::Context;
 use clap::Args;
@@ -50,12 +49,9 @@ pub struct SweepArgs {
     /// Draw success and time against tau0 as SVG.
     #[arg(long, value_name = "FILE")]
     plot: Option<PathBuf>,
-    /// Keep the runs already done (in the `.runs.jsonl` file) and run only the missing ones.
-    #[arg(long, conflicts_with = "overwrite")]
-    resume: bool,
-    /// Replace runs left by an earlier sweep to the same --out.
-    #[arg(long)]
-    overwrite: bool,
+    /// `--resume` / `--overwrite` act on the `.runs.jsonl` file.
+    #[command(flatten)]
+    resume: ResumeArgs,
 }
 
 fn list(flag: &str, text: &str) -> anyhow::Result<Vec<f64>> {
@@ -149,11 +145,7 @@ pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
         }
     }
     let runs_path = args.out.with_extension("runs.jsonl");
-    let existing = match (args.resume, args.overwrite) {
-        (true, _) => Existing::Resume,
-        (_, true) => Existing::Overwrite,
-        _ => Existing::Refuse,
-    };
+    let existing = args.resume.existing();
     println!(
         "sweep: {} grid points × {} worlds = {} runs ({} backend); runs → {}",
         points.len(),

@@ -113,6 +113,22 @@ pub struct Exploration {
     pub counters: PlannerCounters,
 }
 
+impl Exploration {
+    /// Nothing sensed yet: `complete` until a budget says otherwise.
+    pub fn empty() -> Exploration {
+        Exploration {
+            status: Status::Complete,
+            w1: Vec::new(),
+            w2: Vec::new(),
+            w3: Vec::new(),
+            registered: Vec::new(),
+            unknown: Vec::new(),
+            postures: Vec::new(),
+            counters: PlannerCounters::default(),
+        }
+    }
+}
+
 /// Smallest sine of the angle between an insertion line and the lid for a pass to be tried.
 const MIN_PASS_DIVE: f64 = 0.1;
 
@@ -142,16 +158,7 @@ pub fn explore(
         probe,
         cfg: *cfg,
         eps,
-        out: Exploration {
-            status: Status::Complete,
-            w1: Vec::new(),
-            w2: Vec::new(),
-            w3: Vec::new(),
-            registered: Vec::new(),
-            unknown: Vec::new(),
-            postures: Vec::new(),
-            counters: PlannerCounters::default(),
-        },
+        out: Exploration::empty(),
         primitives: 0,
         seen: Vec::new(),
     };

@@ -15,7 +15,7 @@
 //! are done.
 //! Like the pulling planner, it sees only the probe's sensors.
 
-use super::explore::{Exploration, PlannerCounters, Status};
+use super::explore::{Exploration, Status};
 use crate::geometry::{Segment, Vec2, cross};
 use crate::probe::{MotionEnd, Probe, Sensors, TraceCommand, TraceControl};
 
@@ -38,16 +38,7 @@ pub fn explore_naive(
     eps: f64,
     approach_clearance_m: f64,
 ) -> Exploration {
-    let mut out = Exploration {
-        status: Status::Complete,
-        w1: Vec::new(),
-        w2: Vec::new(),
-        w3: Vec::new(),
-        registered: Vec::new(),
-        unknown: Vec::new(),
-        postures: Vec::new(),
-        counters: PlannerCounters::default(),
-    };
+    let mut out = Exploration::empty();
     for &(a0, b0) in lids {
         let mut lid = Lid {
             probe: &mut *probe,

@@ -43,3 +43,16 @@ pub fn world_of(points: &[[f64; 2]]) -> World {
     };
     World::from_file(&file).unwrap_or_else(|e| panic!("{e}"))
 }
+
+/// Run the `pullsense` binary with `args` (in the test's working directory).
+pub fn run(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_pullsense"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// Bytes from a process as text.
+pub fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
