@@ -106,10 +106,12 @@ fn every_hand_made_world_ends_with_a_scored_record() {
 }
 
 #[test]
-fn the_tracing_cases_and_the_escape_occur_across_the_hand_made_worlds() {
+fn the_tracing_cases_and_the_escape_occur_across_the_hand_made_and_some_random_worlds() {
+    use pullsense::world::{Family, World, generate};
     let mut total = pullsense::planner::explore::PlannerCounters::default();
-    for f in common::world_files() {
-        let w = common::load(&f);
+    let hand = common::world_files().into_iter().map(|f| common::load(&f));
+    let random = (0..25).map(|seed| World::from_file(&generate(seed, Family::Mixed)).unwrap());
+    for w in hand.chain(random) {
         let out = run_ideal(&w);
         let c = out.exploration.expect("explored").counters;
         total.case1 += c.case1;
@@ -120,14 +122,20 @@ fn the_tracing_cases_and_the_escape_occur_across_the_hand_made_worlds() {
         total.w2_closures += c.w2_closures;
         total.w3_verdicts += c.w3_verdicts;
         total.swings += c.swings;
+        total.known_closures += c.known_closures;
     }
-    // Cases 2-3 and 4 do not yet occur on these worlds with the ideal backend.
+    // Cases 2-3 and 4 do not occur on these worlds with the ideal backend (its tip never
+    // loses the surface and never stalls).
     assert!(
         total.case1 > 0 && total.case2_1 > 0 && total.case2_2 > 0 && total.case3 > 0,
         "{total:?}"
     );
     assert!(
-        total.escapes > 0 && total.w2_closures > 0 && total.w3_verdicts > 0 && total.swings > 0,
+        total.escapes > 0
+            && total.w2_closures > 0
+            && total.w3_verdicts > 0
+            && total.swings > 0
+            && total.known_closures > 0,
         "{total:?}"
     );
 }

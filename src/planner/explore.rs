@@ -3,6 +3,7 @@
 //! is left, and the infinite-loop escape. Every run ends: budgets stop it as incomplete.
 
 use super::area::{Area, Destination, Posture};
+use super::known;
 use super::regions::{GRegion, InitialPass, g_region, initial_pass, swing_limits};
 use super::tracing::{FinalState, final_state, tracing_plan};
 use crate::geometry::{Segment, Vec2, angle_of, cross};
@@ -90,6 +91,8 @@ pub struct PlannerCounters {
     pub w3_verdicts: u64,
     /// Areas split at a point the probe's side touched when no pass reached them with the tip.
     pub side_splits: u64,
+    /// Areas dropped because earlier traces already join their ends (see [`super::known`]).
+    pub known_closures: u64,
 }
 
 /// The planner's output: only what it sensed and decided.
@@ -134,6 +137,12 @@ const MIN_PASS_DIVE: f64 = 0.1;
 
 /// Further insertions of a pass whose first touch did not last.
 const PASS_REINSERTS: usize = 2;
+
+/// Lid fractions of the fan of passes tried before a `W3` verdict.
+const FAN_LID: [f64; 5] = [0.1, 0.3, 0.5, 0.7, 0.9];
+
+/// Chord fractions (from `A`) the fan aims at.
+const FAN_CHORD: [f64; 5] = [0.15, 0.35, 0.5, 0.65, 0.85];
 
 /// Most Case 2-1 continuations of one tracing motion.
 const MAX_CONTINUATIONS: usize = 50;
@@ -229,17 +238,9 @@ impl Run<'_> {
     }
 
     fn push_area(&mut self, area: Area, stack: &mut Vec<Area>) {
-        // Keep the orientation rule: the joints on the free side (`V > 0`).
-        let area = if area.is_oriented() {
-            area
-        } else {
-            Area {
-                a: area.b,
-                b: area.a,
-                posture_a: area.posture_b,
-                posture_b: area.posture_a,
-            }
-        };
+        // The registration rule orders the ends along the contour, which is what keeps the
+        // orientation. The joints are not re-tested against `V` here: a joint near the chord's
+        // line (a probe lying along a wall) gives that test no reliable sign.
         self.out.counters.areas_registered += 1;
         self.out.registered.push(area);
         stack.push(area);
@@ -249,6 +250,12 @@ impl Run<'_> {
         if area.closes_below(self.eps) {
             self.out.w2.push([area.a, area.b]);
             self.out.counters.w2_closures += 1;
+            return;
+        }
+        let end_tol = self.cfg.same_point_eps_frac * self.eps;
+        if known::joins(&area, &self.out.w1, &self.out.w2, self.eps, end_tol) {
+            // Already traced end to end: nothing of it is unknown.
+            self.out.counters.known_closures += 1;
             return;
         }
         let repeat = self.repeats(&area);
@@ -292,6 +299,13 @@ impl Run<'_> {
         for f in [0.35, 0.65] {
             tries.push((lid.at(f), lid.at(f) + down, false));
         }
+        // Before a W3 verdict: a fan of lines from across the lid through points all along AB
+        // (a pocket behind a corner is often reachable only on a narrow band of lines).
+        for f in FAN_LID {
+            for g in FAN_CHORD {
+                tries.push((lid.at(f), area.a + (area.b - area.a) * g, false));
+            }
+        }
         let mut first = None;
         let mut side_hit = None;
         for (on_lid, aim, theorem) in tries {
@@ -301,12 +315,15 @@ impl Run<'_> {
             let dir = (aim - on_lid).normalize();
             // A contact counts only if it is a new point: not the same point as either end
             // (otherwise a split there, or the escape's, would hand back the same area).
-            let end_tol = self.cfg.same_point_eps_frac * self.eps;
             let clear_of_ends = |p: &Posture| {
                 (p.contact - area.a).norm() > end_tol && (p.contact - area.b).norm() > end_tol
             };
             match self.pass(lid, on_lid, dir) {
-                Some(p) if clear_of_ends(&p) && (theorem || self.on_contour(&area, p.contact)) => {
+                Some(p)
+                    if clear_of_ends(&p)
+                        && (self.crossed_chord(&area, (on_lid, dir), p.contact)
+                            || (theorem && self.between_ends(&area, p.contact))) =>
+                {
                     first = Some(p);
                     break;
                 }
@@ -316,7 +333,7 @@ impl Run<'_> {
                     if side_hit.is_none()
                         && let Some(p) = self.side_contact()
                         && clear_of_ends(&p)
-                        && self.on_contour(&area, p.contact)
+                        && self.crossed_chord(&area, (on_lid, dir), p.contact)
                     {
                         side_hit = Some(p);
                     }
@@ -731,19 +748,32 @@ impl Run<'_> {
         }
     }
 
-    /// Whether a pass's contact can be on the area's own contour: between the chord's ends, on
-    /// the chord (a straight stretch of contour lies along it) or beyond it, and not an end.
-    /// A point of the solid touching the chord between its ends is a point of the contour.
-    fn on_contour(&self, area: &Area, p: Vec2) -> bool {
+    /// Whether an insertion along `line` (start, unit direction) crossed the chord between its
+    /// ends before its contact `p`, which is not an end: the chord and the contour bound the
+    /// pocket the line entered, so the first thing it meets beyond the chord is the contour.
+    fn crossed_chord(&self, area: &Area, line: (Vec2, Vec2), p: Vec2) -> bool {
+        let d = area.b - area.a;
+        let below = -cross(d, p - area.a) / d.norm();
+        if below <= -0.5 * self.eps || self.same(p, area.a) || self.same(p, area.b) {
+            return false;
+        }
+        let (start, dir) = line;
+        let den = cross(dir, d);
+        den.abs() > 1e-12 && {
+            // start + t·dir = a + u·d
+            let t = cross(area.a - start, d) / den;
+            let u = cross(area.a - start, dir) / den;
+            (0.0..1.0).contains(&u) && (p - start).dot(&dir) >= t - 0.5 * self.eps
+        }
+    }
+
+    /// Whether `p` lies between the perpendiculars to the chord at its ends, and is not an end:
+    /// a contour bulging over its chord is met before the chord, but still between its ends.
+    fn between_ends(&self, area: &Area, p: Vec2) -> bool {
         let d = area.b - area.a;
         let len = d.norm();
         let along = (p - area.a).dot(&d) / len;
-        let below = -cross(d, p - area.a) / len;
-        below > -0.5 * self.eps
-            && along > 0.0
-            && along < len
-            && !self.same(p, area.a)
-            && !self.same(p, area.b)
+        along > 0.0 && along < len && !self.same(p, area.a) && !self.same(p, area.b)
     }
 
     /// Whether a contact lies on the area's own contour (`Int(AB)`): on the solid side of its

@@ -8,11 +8,13 @@
 //!   registration rule of 4.3.3 and the `W2` closure;
 //! - [`regions`]: `G` (quadrangle, two triangles, single posture), `V`, the wedge `T`, the initial
 //!   pass of Theorem 1 and the swing limits of Theorems 2–3;
+//! - [`known`]: whether the sensed contour already joins an area's ends;
 //! - [`tracing`]: the final state `(Y1, Y2)` of Definition 5 and the choice of `v ∈ K` and of the
 //!   torque sign of Theorem 4.
 
 pub mod area;
 pub mod explore;
+pub mod known;
 pub mod naive;
 pub mod regions;
 pub mod tracing;
