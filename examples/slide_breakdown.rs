@@ -2,7 +2,8 @@
 //! wrapper that charges each primitive with the instrument increments it caused.
 //!
 //! `cargo run --release --example slide_breakdown -- WORLD.toml|random:SEED[:FAMILY]`
-//! (`IDEAL=1` for the ideal backend, `VERBOSE=1` for every primitive's outcome)
+//! (`IDEAL=1` for the ideal backend, `VERBOSE=1` for every primitive's outcome, `SLIDES=1` for
+//! every primitive that slid more than 0.1 mm)
 
 use pullsense::config::Config;
 use pullsense::geometry::Vec2;
@@ -60,6 +61,22 @@ impl Charged {
             );
         }
         let after = self.rig.counts();
+        let slid = after.pushing_slide_m - before.pushing_slide_m;
+        if slid > 1e-4 && std::env::var_os("SLIDES").is_some() {
+            let s = self.rig.sensors();
+            println!(
+                "{name:<17} slid {:.2} mm at t {:.1} s, joint ({:.4}, {:.4}) angle {:.3} contacts {:?}",
+                slid * 1e3,
+                s.time_s,
+                s.joint_pos.x,
+                s.joint_pos.y,
+                s.probe_angle(),
+                s.contacts
+                    .iter()
+                    .map(|c| (c.face, (c.s_m * 1e3).round() / 1e3))
+                    .collect::<Vec<_>>(),
+            );
+        }
         let e = self.by.entry(name).or_default();
         e.0 += 1;
         e.1 += after.pushing_slide_m - before.pushing_slide_m;

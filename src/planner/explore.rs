@@ -5,7 +5,7 @@
 use super::area::{Area, Destination, Posture};
 use super::known;
 use super::regions::{GRegion, InitialPass, g_region, initial_pass, swing_limits};
-use super::tracing::{FinalState, final_state, tracing_plan};
+use super::tracing::{FinalState, TraceChoice, final_state, pulling_directions, tracing_plan};
 use crate::geometry::{Segment, Vec2, angle_of, cross};
 use crate::probe::{MotionEnd, Probe, Sensors, TraceCommand, TraceControl, Turn};
 use serde::{Deserialize, Serialize};
@@ -93,6 +93,8 @@ pub struct PlannerCounters {
     pub side_splits: u64,
     /// Areas dropped because earlier traces already join their ends (see [`super::known`]).
     pub known_closures: u64,
+    /// Tracing motions tried again with the probe tilted after the tip lifted off at once.
+    pub tilted_retries: u64,
 }
 
 /// The planner's output: only what it sensed and decided.
@@ -146,6 +148,20 @@ const FAN_CHORD: [f64; 5] = [0.15, 0.35, 0.5, 0.65, 0.85];
 
 /// Most Case 2-1 continuations of one tracing motion.
 const MAX_CONTINUATIONS: usize = 50;
+
+/// A re-approach starts with the tip this far behind the point, metres.
+const REAPPROACH_BACK_M: f64 = 0.005;
+
+/// Which tracing motion of a leg this is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Leg {
+    /// The first, from the local concave point.
+    First,
+    /// The retry with the probe tilted along the pulling direction, after a lift-off at once.
+    Tilted,
+    /// The `n`-th continuation after a Case 2-1 jump.
+    Continued(usize),
+}
 
 struct Run<'a> {
     probe: &'a mut dyn Probe,
@@ -552,29 +568,14 @@ impl Run<'_> {
     ) {
         let t = (d.contact - d.joint).normalize();
         let plan = tracing_plan(state, t, self.cfg.lean_rad);
-        let angle_d = angle_of(t);
         let mut first_leg = true;
         for choice in &plan {
             let mut start = d;
             if !first_leg {
                 // Back to the local concave point through F for the other direction.
-                if !self.go_to(lid, d.joint - t * 0.005, angle_d) {
-                    let fin = self.end_posture(area, choice.dest);
-                    self.push_area(Area::register(choice.dest, d, fin), stack);
-                    continue;
-                }
-                self.probe.insert(0.05);
-                self.out.counters.insertions += 1;
-                self.note();
-                let s = self.probe.sensors();
-                match Self::tip_point(s) {
-                    Some(tip) if (tip - d.contact).norm() < 4.0 * self.eps => {
-                        start = Posture {
-                            joint: s.joint_pos,
-                            contact: tip,
-                        };
-                    }
-                    _ => {
+                match self.reapproach(lid, d, t) {
+                    Some(p) => start = p,
+                    None => {
                         let fin = self.end_posture(area, choice.dest);
                         self.push_area(Area::register(choice.dest, d, fin), stack);
                         continue;
@@ -582,15 +583,7 @@ impl Run<'_> {
                 }
             }
             first_leg = false;
-            self.trace_leg(
-                area,
-                start,
-                choice.v,
-                choice.torque_sign,
-                choice.dest,
-                stack,
-                0,
-            );
+            self.trace_leg(area, lid, start, *choice, stack, Leg::First);
         }
         if plan.len() == 1 {
             // Theorem 4 traces one way only from this state: the other side stays unknown,
@@ -606,18 +599,41 @@ impl Run<'_> {
         }
     }
 
-    /// One tracing motion from posture `d` towards `dest`.
-    #[allow(clippy::too_many_arguments)]
+    /// Put the tip back on the point of posture `d` with the probe along `t`: through `F` to
+    /// just behind it, then insert. `None` if the way is blocked or the tip lands elsewhere.
+    fn reapproach(&mut self, lid: Segment, d: Posture, t: Vec2) -> Option<Posture> {
+        let l = self.probe.arm().probe_m;
+        let back = REAPPROACH_BACK_M;
+        if !self.go_to(lid, d.contact - t * (l + back), angle_of(t)) {
+            return None;
+        }
+        self.probe.insert(back + 4.0 * self.eps);
+        self.out.counters.insertions += 1;
+        self.note();
+        let s = self.probe.sensors();
+        let tip = Self::tip_point(s)?;
+        let only_tip = s.contacts.iter().all(|c| c.face == crate::probe::Face::Tip);
+        ((tip - d.contact).norm() < 4.0 * self.eps && only_tip).then_some(Posture {
+            joint: s.joint_pos,
+            contact: tip,
+        })
+    }
+
+    /// One tracing motion from posture `d` along `choice`.
     fn trace_leg(
         &mut self,
         area: &Area,
+        lid: Segment,
         d: Posture,
-        v: Vec2,
-        torque_sign: f64,
-        dest: Destination,
+        choice: TraceChoice,
         stack: &mut Vec<Area>,
-        depth: usize,
+        leg: Leg,
     ) {
+        let TraceChoice {
+            v,
+            torque_sign,
+            dest,
+        } = choice;
         let fin = if dest == Destination::A {
             area.a
         } else {
@@ -707,6 +723,7 @@ impl Run<'_> {
             // The tip is at P_fin: the traced stretch ends there.
             line.push(fin);
         }
+        let lifted_at_once = line.len() == 1;
         if line.len() >= 2 {
             self.out.w1.push(line);
         }
@@ -722,8 +739,13 @@ impl Run<'_> {
                 let s = self.probe.sensors();
                 let on_tip = s.tip().is_some()
                     && s.contacts.iter().all(|c| c.face == crate::probe::Face::Tip);
+                let depth = match leg {
+                    Leg::First | Leg::Tilted => 0,
+                    Leg::Continued(n) => n,
+                };
                 if on_tip && depth < MAX_CONTINUATIONS && !self.over_budget() {
-                    self.trace_leg(area, second, v, torque_sign, dest, stack, depth + 1);
+                    let next = Leg::Continued(depth + 1);
+                    self.trace_leg(area, lid, second, choice, stack, next);
                 } else {
                     self.push_area(Area::register(dest, second, fin_posture), stack);
                 }
@@ -734,6 +756,19 @@ impl Run<'_> {
             }
             Stop::Jump(None) => {
                 self.out.counters.case2_3 += 1;
+                if leg == Leg::First && lifted_at_once && !self.over_budget() {
+                    // The tip lifted off at once: the probe stood near the surface's normal,
+                    // where no pulling direction keeps it down. Come back to the point with the
+                    // probe tilted along the pulling direction (the tip trailing) and try again.
+                    let t = -v;
+                    if let Some(p) = self.reapproach(lid, d, t) {
+                        let (to_b, to_a) = pulling_directions(t, self.cfg.lean_rad);
+                        let again = if dest == Destination::A { to_a } else { to_b };
+                        self.out.counters.tilted_retries += 1;
+                        self.trace_leg(area, lid, p, again, stack, Leg::Tilted);
+                        return;
+                    }
+                }
                 self.push_area(Area::register(dest, last, fin_posture), stack);
             }
             Stop::Pushing => {
