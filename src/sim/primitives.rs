@@ -219,7 +219,12 @@ impl Probe for Rig {
 
     fn rotation_freedom(&mut self) -> RotationFreedom {
         let s0 = Rig::sensors(self).clone();
-        let (p0, a0) = (s0.joint_pos, s0.probe_angle());
+        let a0 = s0.probe_angle();
+        // Hold the joint where the tip rests without pressing: back by the stance the preload
+        // compressed. A turn is then stopped by the surface's shape, not by friction under the
+        // preload, and the held joint never drives the tip.
+        let relief = self.config().contact_preload_n / self.config().gains().kp_n_per_m;
+        let p0 = s0.joint_pos - s0.probe_dir * relief;
         let tau = self.config().probe_torque_nm;
         let need = self.config().free_turn_rad;
         let mut free = [false; 2];
