@@ -17,7 +17,7 @@ use std::collections::BTreeMap;
 
 struct Charged {
     rig: Box<dyn Instrumented>,
-    by: BTreeMap<&'static str, (u64, f64, u64)>,
+    by: BTreeMap<&'static str, (u64, f64, u64, f64)>,
 }
 
 /// A probe whose instruments can be read (the rig's; zeros for the ideal backend).
@@ -81,6 +81,7 @@ impl Charged {
         e.0 += 1;
         e.1 += after.pushing_slide_m - before.pushing_slide_m;
         e.2 += after.jam_events - before.jam_events;
+        e.3 += after.sim_time_s - before.sim_time_s;
         out
     }
 }
@@ -148,9 +149,9 @@ fn main() {
     let lids: Vec<_> = world.lids().iter().map(|&l| world.lid_points(l)).collect();
     let exp = explore(&mut p, &lids, world.eps(), &cfg.planner);
     println!("{}: {:?}", world.name(), exp.status);
-    for (k, (n, slide, jams)) in &p.by {
+    for (k, (n, slide, jams, time)) in &p.by {
         println!(
-            "  {k:<18} {n:>5} calls  slide {:>8.2} mm  jams {jams}",
+            "  {k:<18} {n:>5} calls  slide {:>8.2} mm  jams {jams}  sim {time:>7.1} s",
             slide * 1e3
         );
     }

@@ -45,7 +45,7 @@ impl Default for PlannerConfig {
             approach_clearance_m: 0.01,
             max_areas: 400,
             max_primitives: 6000,
-            max_sim_time_s: 3600.0,
+            max_sim_time_s: 7200.0,
         }
     }
 }
