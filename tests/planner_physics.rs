@@ -1,0 +1,33 @@
+//! The planner on the physics rig, on the worlds whose physics differs most from the ideal
+//! backend's: flat treads a probe ends up standing normal to, and a pocket under an overhang.
+
+mod common;
+
+use pullsense::config::Config;
+use pullsense::eval::{Backend, RunSettings, run_world};
+
+fn physics(name: &str) -> pullsense::eval::RunOutput {
+    run_world(
+        &common::hand_made(name),
+        &RunSettings {
+            backend: Backend::Physics,
+            config: Config::default(),
+            ..Default::default()
+        },
+    )
+}
+
+#[test]
+fn a_probe_standing_normal_to_a_tread_is_tilted_and_the_steps_are_traced() {
+    let out = physics("stepped-pit");
+    let r = &out.record;
+    let c = out.exploration.expect("explored").counters;
+    // On the flat treads the search ends with the probe near the normal, where pulling lifts
+    // the tip at once; the tilted retry is what lets the trace hold.
+    assert!(c.tilted_retries > 0, "{c:?}");
+    assert_eq!(r.status, "complete", "{c:?}");
+    assert!(r.metrics.coverage >= 0.95, "coverage {}", r.metrics.coverage);
+    assert!(r.pushing_slide_m <= 1e-3, "pushing slide {}", r.pushing_slide_m);
+    assert!(r.metrics.shape_error_max_m <= 2e-3);
+    assert!(r.areas_registered < 100, "{} areas", r.areas_registered);
+}
