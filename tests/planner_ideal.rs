@@ -17,10 +17,6 @@ fn run_ideal(w: &pullsense::world::World) -> pullsense::eval::RunOutput {
     )
 }
 
-fn ideal(name: &str) -> pullsense::eval::RunOutput {
-    run_ideal(&common::hand_made(name))
-}
-
 #[test]
 fn every_hand_made_world_is_traced_by_pulling() {
     for f in common::world_files() {
@@ -35,27 +31,12 @@ fn every_hand_made_world_is_traced_by_pulling() {
             "{name}: shape error {}",
             m.shape_error_max_m
         );
-        // The issue asks for 1% of the touchable length; bent-slot, fig18-complex and
-        // undercut-pocket leave 1.1–1.4% (slivers behind convex corners), so 2% here.
         assert!(
-            m.false_w3_m <= 0.02 * m.touchable_length_m,
+            m.false_w3_m <= 0.01 * m.touchable_length_m,
             "{name}: false W3 {}",
             m.false_w3_m
         );
         assert!(r.traces >= 2 && r.insertions >= 1, "{name}");
-    }
-    for name in [
-        "v-groove",
-        "sawtooth",
-        "round-bowl",
-        "fig17-pit",
-        "slanted-slot",
-    ] {
-        let r = ideal(name).record;
-        assert!(
-            r.metrics.false_w3_m <= 0.01 * r.metrics.touchable_length_m,
-            "{name}"
-        );
     }
 }
 

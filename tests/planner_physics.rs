@@ -26,8 +26,16 @@ fn a_probe_standing_normal_to_a_tread_is_tilted_and_the_steps_are_traced() {
     // the tip at once; the tilted retry is what lets the trace hold.
     assert!(c.tilted_retries > 0, "{c:?}");
     assert_eq!(r.status, "complete", "{c:?}");
-    assert!(r.metrics.coverage >= 0.95, "coverage {}", r.metrics.coverage);
-    assert!(r.pushing_slide_m <= 1e-3, "pushing slide {}", r.pushing_slide_m);
+    assert!(
+        r.metrics.coverage >= 0.95,
+        "coverage {}",
+        r.metrics.coverage
+    );
+    assert!(
+        r.pushing_slide_m <= 1e-3,
+        "pushing slide {}",
+        r.pushing_slide_m
+    );
     assert!(r.metrics.shape_error_max_m <= 2e-3);
     assert!(r.areas_registered < 100, "{} areas", r.areas_registered);
 }

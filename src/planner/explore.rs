@@ -141,10 +141,19 @@ const MIN_PASS_DIVE: f64 = 0.1;
 const PASS_REINSERTS: usize = 2;
 
 /// Lid fractions of the fan of passes tried before a `W3` verdict.
-const FAN_LID: [f64; 5] = [0.1, 0.3, 0.5, 0.7, 0.9];
+const FAN_LID: [f64; 3] = [0.1, 0.5, 0.9];
 
 /// Chord fractions (from `A`) the fan aims at.
-const FAN_CHORD: [f64; 5] = [0.15, 0.35, 0.5, 0.65, 0.85];
+const FAN_CHORD: [f64; 3] = [0.15, 0.5, 0.85];
+
+/// Turning steps of a pivot pass line, each moving its far end by this many `eps`.
+const PIVOT_STEP_EPS: f64 = 0.75;
+
+/// Turning steps of the pivot pass lines about each end.
+const PIVOT_STEPS: usize = 6;
+
+/// Largest turn of a pivot pass line, radians.
+const PIVOT_MAX_RAD: f64 = 0.5;
 
 /// Most Case 2-1 continuations of one tracing motion.
 const MAX_CONTINUATIONS: usize = 50;
@@ -322,6 +331,14 @@ impl Run<'_> {
                 tries.push((lid.at(f), area.a + (area.b - area.a) * g, false));
             }
         }
+        // Last, lines turned about a point of the chord next to each end: behind a corner that
+        // stopped a probe (its tip on one end, its side on the corner at the other), they reach
+        // past where that probe could.
+        tries.extend(
+            self.pivot_tries(&area, lid)
+                .into_iter()
+                .map(|(o, a)| (o, a, false)),
+        );
         let mut first = None;
         let mut side_hit = None;
         for (on_lid, aim, theorem) in tries {
@@ -449,6 +466,54 @@ impl Run<'_> {
         ok &= self.probe.move_free(0.0, joint, angle).end == MotionEnd::Limit;
         self.note();
         ok
+    }
+
+    /// Pass lines turned about the ends: for each end `E`, lines through the chord point `eps` from `E` (at most a quarter
+    /// of the chord), starting along the chord towards the other end and turned step by step so
+    /// that end moves beyond the chord, each step moving it by `0.75 eps`. Returned as
+    /// `(point on the lid's line, aim)`.
+    fn pivot_tries(&self, area: &Area, lid: Segment) -> Vec<(Vec2, Vec2)> {
+        let width = area.width();
+        if width < 1e-9 {
+            return Vec::new();
+        }
+        let up = {
+            let d = (lid.b - lid.a).normalize();
+            Vec2::new(-d.y, d.x)
+        };
+        let height = |p: Vec2| (p - lid.a).dot(&up);
+        // The solid side of the chord.
+        let chord = (area.b - area.a) / width;
+        let mid = (area.a + area.b) * 0.5;
+        let normal = Vec2::new(-chord.y, chord.x);
+        let beyond = if area.in_v(mid + normal * 1e-6) {
+            -normal
+        } else {
+            normal
+        };
+        let mut out = Vec::new();
+        for (end, other) in [(area.b, area.a), (area.a, area.b)] {
+            let pivot = end + (other - end) / width * self.eps.min(0.25 * width);
+            let reach = (other - pivot).norm();
+            let step = (PIVOT_STEP_EPS * self.eps / reach).min(PIVOT_MAX_RAD / PIVOT_STEPS as f64);
+            let d0 = (other - pivot) / reach;
+            // The sense of turning that moves the far end beyond the chord.
+            let sense = cross(d0, beyond).signum();
+            for k in 1..=PIVOT_STEPS {
+                let a = sense * step * k as f64;
+                let d = Vec2::new(
+                    d0.x * a.cos() - d0.y * a.sin(),
+                    d0.x * a.sin() + d0.y * a.cos(),
+                );
+                let dive = -d.dot(&up);
+                if dive < MIN_PASS_DIVE {
+                    continue;
+                }
+                let on_lid = pivot + d * (height(pivot) / dive);
+                out.push((on_lid, pivot));
+            }
+        }
+        out
     }
 
     /// An initial pass: move above the lid on the line and insert. Returns the tip contact.
