@@ -149,8 +149,8 @@ const FAN_CHORD: [f64; 3] = [0.15, 0.5, 0.85];
 /// Turning steps of a pivot pass line, each moving its far end by this many `eps`.
 const PIVOT_STEP_EPS: f64 = 0.75;
 
-/// Turning steps of the pivot pass lines about each end.
-const PIVOT_STEPS: usize = 6;
+/// Turns of the pivot pass lines about each end, in steps.
+const PIVOT_STEPS: [f64; 6] = [1.0, 2.0, 3.0, 5.0, 8.0, 13.0];
 
 /// Largest turn of a pivot pass line, radians.
 const PIVOT_MAX_RAD: f64 = 0.5;
@@ -468,9 +468,11 @@ impl Run<'_> {
         ok
     }
 
-    /// Pass lines turned about the ends: for each end `E`, lines through the chord point `eps` from `E` (at most a quarter
-    /// of the chord), starting along the chord towards the other end and turned step by step so
-    /// that end moves beyond the chord, each step moving it by `0.75 eps`. Returned as
+    /// Pass lines turned about the ends: for each end `E`, lines through the chord point `eps`
+    /// from `E` (at most a quarter of the chord), starting along the chord towards the other end
+    /// and turned so that end moves beyond the chord, by 1, 2, 3, 5, 8 and 13 steps that each
+    /// move it `0.75 eps`, and by the steepest turn the lid allows (the line just inside either
+    /// lid end). Lines that would cross the lid's line outside the lid are left out. Returned as
     /// `(point on the lid's line, aim)`.
     fn pivot_tries(&self, area: &Area, lid: Segment) -> Vec<(Vec2, Vec2)> {
         let width = area.width();
@@ -495,22 +497,42 @@ impl Run<'_> {
         for (end, other) in [(area.b, area.a), (area.a, area.b)] {
             let pivot = end + (other - end) / width * self.eps.min(0.25 * width);
             let reach = (other - pivot).norm();
-            let step = (PIVOT_STEP_EPS * self.eps / reach).min(PIVOT_MAX_RAD / PIVOT_STEPS as f64);
+            let step = PIVOT_STEP_EPS * self.eps / reach;
             let d0 = (other - pivot) / reach;
             // The sense of turning that moves the far end beyond the chord.
             let sense = cross(d0, beyond).signum();
-            for k in 1..=PIVOT_STEPS {
-                let a = sense * step * k as f64;
-                let d = Vec2::new(
-                    d0.x * a.cos() - d0.y * a.sin(),
-                    d0.x * a.sin() + d0.y * a.cos(),
-                );
+            let mut lines: Vec<Vec2> = PIVOT_STEPS
+                .iter()
+                .map(|&k| step * k)
+                .filter(|&a| a <= PIVOT_MAX_RAD)
+                .map(|a| {
+                    let a = sense * a;
+                    Vec2::new(
+                        d0.x * a.cos() - d0.y * a.sin(),
+                        d0.x * a.sin() + d0.y * a.cos(),
+                    )
+                })
+                .collect();
+            // The steepest turn the lid allows: the line just inside each end of the lid.
+            for (l_end, l_other) in [(lid.a, lid.b), (lid.b, lid.a)] {
+                let inside = l_end + (l_other - l_end).normalize() * (0.25 * self.eps);
+                let d = (pivot - inside).normalize();
+                let turn = cross(d0, d).atan2(d0.dot(&d));
+                if turn * sense > 0.0 && turn.abs() <= PIVOT_MAX_RAD {
+                    lines.push(d);
+                }
+            }
+            for d in lines {
                 let dive = -d.dot(&up);
                 if dive < MIN_PASS_DIVE {
                     continue;
                 }
                 let on_lid = pivot + d * (height(pivot) / dive);
-                out.push((on_lid, pivot));
+                // A line that meets the lid's line outside the lid would cross a shoulder.
+                let along = (on_lid - lid.a).dot(&(lid.b - lid.a)) / (lid.b - lid.a).norm_squared();
+                if (-1e-9..=1.0 + 1e-9).contains(&along) {
+                    out.push((on_lid, pivot));
+                }
             }
         }
         out
