@@ -2,11 +2,11 @@
 //! pass (or `W3`), the bisection search, tracing towards `A` and `B` with registration of what
 //! is left, and the infinite-loop escape. Every run ends: budgets stop it as incomplete.
 
-use super::area::{Area, Destination, Posture};
+use super::area::{Area, Destination, Posture, v_side};
 use super::known;
 use super::regions::{GRegion, InitialPass, g_region, initial_pass, swing_limits};
 use super::tracing::{FinalState, TraceChoice, final_state, pulling_directions, tracing_plan};
-use crate::geometry::{Segment, Vec2, angle_of, cross};
+use crate::geometry::{Segment, Vec2, angle_of, cross, unit};
 use crate::probe::{MotionEnd, Probe, Sensors, TraceCommand, TraceControl, Turn};
 use serde::{Deserialize, Serialize};
 
@@ -95,6 +95,8 @@ pub struct PlannerCounters {
     pub known_closures: u64,
     /// Tracing motions tried again with the probe tilted after the tip lifted off at once.
     pub tilted_retries: u64,
+    /// Tracing motions from an end of an area that no pass reached, before a `W3` verdict.
+    pub end_traces: u64,
 }
 
 /// The planner's output: only what it sensed and decided.
@@ -158,8 +160,20 @@ const PIVOT_MAX_RAD: f64 = 0.5;
 /// Most Case 2-1 continuations of one tracing motion.
 const MAX_CONTINUATIONS: usize = 50;
 
+/// Turns of a posture's line about its contact for the traces from an area's ends, radians.
+const END_TRACE_TURNS_RAD: [f64; 3] = [0.0, 0.05, 0.1];
+
 /// A re-approach starts with the tip this far behind the point, metres.
 const REAPPROACH_BACK_M: f64 = 0.005;
+
+/// What a re-approach accepts as being back on the point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Touch {
+    /// A tip contact that holds.
+    MustHold,
+    /// Also a touch that did not hold (a face met at a grazing angle).
+    MayGraze,
+}
 
 /// Which tracing motion of a leg this is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -170,6 +184,8 @@ enum Leg {
     Tilted,
     /// The `n`-th continuation after a Case 2-1 jump.
     Continued(usize),
+    /// From an end of an area no pass reached, towards the other end.
+    FromEnd,
 }
 
 struct Run<'a> {
@@ -387,6 +403,9 @@ impl Run<'_> {
                 self.push_area(l, stack);
                 return;
             }
+            if self.trace_from_ends(&area, lid, stack) {
+                return;
+            }
             self.out.w3.push([area.a, area.b]);
             self.out.counters.w3_verdicts += 1;
             return;
@@ -458,11 +477,25 @@ impl Run<'_> {
                 break;
             }
         }
+        // A posture below the lid's line is entered along its own axis, from the point of that
+        // axis where the tip is `clear` above the lid's line: the line a sensed posture lay on
+        // leads back out of the pit, where a drop along the lid's normal may meet a slanted wall.
+        let t = unit(angle);
+        let sink = t.dot(&up);
+        let entry = if height(joint + t * l) < clear && sink < -1e-3 {
+            joint - t * ((height(joint + t * l) - clear) / sink)
+        } else {
+            joint
+        };
         let now = self.probe.sensors().joint_pos;
         let cruise = (l + clear).max(height(now));
-        let over = joint + up * (cruise - height(joint)).max(0.0);
+        let over = entry + up * (cruise - height(entry)).max(0.0);
         ok &= self.probe.move_free(0.0, over, angle).end == MotionEnd::Limit;
         self.note();
+        if (entry - joint).norm() > 1e-9 {
+            ok &= self.probe.move_free(0.0, entry, angle).end == MotionEnd::Limit;
+            self.note();
+        }
         ok &= self.probe.move_free(0.0, joint, angle).end == MotionEnd::Limit;
         self.note();
         ok
@@ -660,7 +693,7 @@ impl Run<'_> {
             let mut start = d;
             if !first_leg {
                 // Back to the local concave point through F for the other direction.
-                match self.reapproach(lid, d, t) {
+                match self.reapproach(lid, d, t, Touch::MustHold) {
                     Some(p) => start = p,
                     None => {
                         let fin = self.end_posture(area, choice.dest);
@@ -688,16 +721,25 @@ impl Run<'_> {
 
     /// Put the tip back on the point of posture `d` with the probe along `t`: through `F` to
     /// just behind it, then insert. `None` if the way is blocked or the tip lands elsewhere.
-    fn reapproach(&mut self, lid: Segment, d: Posture, t: Vec2) -> Option<Posture> {
+    fn reapproach(&mut self, lid: Segment, d: Posture, t: Vec2, touch: Touch) -> Option<Posture> {
         let l = self.probe.arm().probe_m;
         let back = REAPPROACH_BACK_M;
         if !self.go_to(lid, d.contact - t * (l + back), angle_of(t)) {
             return None;
         }
-        self.probe.insert(back + 4.0 * self.eps);
+        let ins = self.probe.insert(back + 4.0 * self.eps);
         self.out.counters.insertions += 1;
         self.note();
         let s = self.probe.sensors();
+        if touch == Touch::MayGraze && ins.end == MotionEnd::Contact && !s.in_contact() {
+            // The tip met the face at a grazing angle and slid off the preload: it is back at
+            // the point, and the tracing torque will press it there.
+            let tip = s.joint_pos + s.probe_dir * l;
+            return ((tip - d.contact).norm() < 4.0 * self.eps).then_some(Posture {
+                joint: s.joint_pos,
+                contact: d.contact,
+            });
+        }
         let tip = Self::tip_point(s)?;
         let only_tip = s.contacts.iter().all(|c| c.face == crate::probe::Face::Tip);
         ((tip - d.contact).norm() < 4.0 * self.eps && only_tip).then_some(Posture {
@@ -715,7 +757,7 @@ impl Run<'_> {
         choice: TraceChoice,
         stack: &mut Vec<Area>,
         leg: Leg,
-    ) {
+    ) -> bool {
         let TraceChoice {
             v,
             torque_sign,
@@ -811,6 +853,10 @@ impl Run<'_> {
             line.push(fin);
         }
         let lifted_at_once = line.len() == 1;
+        if leg == Leg::FromEnd && why != Stop::Reached && self.same(last.contact, d.contact) {
+            // Nothing gained from the end: the caller goes on to its verdict.
+            return false;
+        }
         if line.len() >= 2 {
             self.out.w1.push(line);
         }
@@ -827,7 +873,7 @@ impl Run<'_> {
                 let on_tip = s.tip().is_some()
                     && s.contacts.iter().all(|c| c.face == crate::probe::Face::Tip);
                 let depth = match leg {
-                    Leg::First | Leg::Tilted => 0,
+                    Leg::First | Leg::Tilted | Leg::FromEnd => 0,
                     Leg::Continued(n) => n,
                 };
                 if on_tip && depth < MAX_CONTINUATIONS && !self.over_budget() {
@@ -848,12 +894,12 @@ impl Run<'_> {
                     // where no pulling direction keeps it down. Come back to the point with the
                     // probe tilted along the pulling direction (the tip trailing) and try again.
                     let t = -v;
-                    if let Some(p) = self.reapproach(lid, d, t) {
+                    if let Some(p) = self.reapproach(lid, d, t, Touch::MustHold) {
                         let (to_b, to_a) = pulling_directions(t, self.cfg.lean_rad);
                         let again = if dest == Destination::A { to_a } else { to_b };
                         self.out.counters.tilted_retries += 1;
                         self.trace_leg(area, lid, p, again, stack, Leg::Tilted);
-                        return;
+                        return true;
                     }
                 }
                 self.push_area(Area::register(dest, last, fin_posture), stack);
@@ -868,6 +914,55 @@ impl Run<'_> {
                 self.push_area(Area::register(dest, last, fin_posture), stack);
             }
         }
+        true
+    }
+
+    /// Before a `W3` verdict: trace from each end that a posture found towards the other,
+    /// starting from that posture again. A stretch that no pass line reaches can still be
+    /// followed from where the contour is known (a wall met only at grazing angles, which an
+    /// insertion cannot hold but the pulling torque can). Whether it gained anything.
+    fn trace_from_ends(&mut self, area: &Area, lid: Segment, stack: &mut Vec<Area>) -> bool {
+        for (posture, dest) in [
+            (area.posture_a, Destination::B),
+            (area.posture_b, Destination::A),
+        ] {
+            let Some(p) = posture else { continue };
+            let t0 = (p.contact - p.joint).normalize();
+            let l = self.probe.arm().probe_m;
+            // The posture's own line first, then that line turned about the contact so the
+            // joint moves to the free side (a line that grazed a corner on its way in clears it).
+            let side = {
+                let rot = |a: f64| {
+                    Vec2::new(
+                        t0.x * a.cos() - t0.y * a.sin(),
+                        t0.x * a.sin() + t0.y * a.cos(),
+                    )
+                };
+                let v = |a: f64| v_side(area.a, area.b, p.contact - rot(a) * l);
+                if v(0.01) >= v(-0.01) { 1.0 } else { -1.0 }
+            };
+            for turn in END_TRACE_TURNS_RAD {
+                if self.over_budget() {
+                    return false;
+                }
+                let a = side * turn;
+                let t = Vec2::new(
+                    t0.x * a.cos() - t0.y * a.sin(),
+                    t0.x * a.sin() + t0.y * a.cos(),
+                );
+                let Some(start) = self.reapproach(lid, p, t, Touch::MayGraze) else {
+                    continue;
+                };
+                let (to_b, to_a) = pulling_directions(t, self.cfg.lean_rad);
+                let choice = if dest == Destination::B { to_b } else { to_a };
+                self.out.counters.end_traces += 1;
+                if self.trace_leg(area, lid, start, choice, stack, Leg::FromEnd) {
+                    return true;
+                }
+                break;
+            }
+        }
+        false
     }
 
     /// Whether an insertion along `line` (start, unit direction) crossed the chord between its
