@@ -39,3 +39,16 @@ fn a_probe_standing_normal_to_a_tread_is_tilted_and_the_steps_are_traced() {
     assert!(r.metrics.shape_error_max_m <= 2e-3);
     assert!(r.areas_registered < 100, "{} areas", r.areas_registered);
 }
+
+#[test]
+fn a_slot_met_only_at_grazing_angles_is_traced_from_its_ends() {
+    let out = physics("slanted-slot");
+    let r = &out.record;
+    let c = out.exploration.expect("explored").counters;
+    // No insertion holds on the slot's walls (every line into the slot meets them at a grazing
+    // angle); the traces from the ends of the areas left there are what reach them.
+    assert!(c.end_traces > 0, "{c:?}");
+    assert_eq!(r.status, "complete", "{c:?}");
+    assert!(r.metrics.coverage >= 0.95, "coverage {}", r.metrics.coverage);
+    assert!(r.pushing_slide_m <= 1e-3, "pushing slide {}", r.pushing_slide_m);
+}
