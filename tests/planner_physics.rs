@@ -49,6 +49,14 @@ fn a_slot_met_only_at_grazing_angles_is_traced_from_its_ends() {
     // angle); the traces from the ends of the areas left there are what reach them.
     assert!(c.end_traces > 0, "{c:?}");
     assert_eq!(r.status, "complete", "{c:?}");
-    assert!(r.metrics.coverage >= 0.95, "coverage {}", r.metrics.coverage);
-    assert!(r.pushing_slide_m <= 1e-3, "pushing slide {}", r.pushing_slide_m);
+    assert!(
+        r.metrics.coverage >= 0.95,
+        "coverage {}",
+        r.metrics.coverage
+    );
+    assert!(
+        r.pushing_slide_m <= 1e-3,
+        "pushing slide {}",
+        r.pushing_slide_m
+    );
 }

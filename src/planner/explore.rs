@@ -166,6 +166,15 @@ const END_TRACE_TURNS_RAD: [f64; 3] = [0.0, 0.05, 0.1];
 /// A re-approach starts with the tip this far behind the point, metres.
 const REAPPROACH_BACK_M: f64 = 0.005;
 
+/// Which line a re-approach comes in on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Line {
+    /// The line of the posture that found the point.
+    Own,
+    /// Another line through the point.
+    Turned,
+}
+
 /// What a re-approach accepts as being back on the point.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Touch {
@@ -195,6 +204,8 @@ struct Run<'a> {
     out: Exploration,
     primitives: usize,
     seen: Vec<(Vec2, Vec2, usize)>,
+    /// The last pass's touch that did not hold (a face met at a grazing angle), if any.
+    grazed: Option<Posture>,
 }
 
 /// Explore every lid `(A0, B0)` with `probe`; `eps` is the world's smoothness scale.
@@ -211,6 +222,7 @@ pub fn explore(
         out: Exploration::empty(),
         primitives: 0,
         seen: Vec::new(),
+        grazed: None,
     };
     for &(a0, b0) in lids {
         let lid = Segment::new(a0, b0);
@@ -340,6 +352,12 @@ impl Run<'_> {
         for f in [0.35, 0.65] {
             tries.push((lid.at(f), lid.at(f) + down, false));
         }
+        // And straight in above the area's own chord (a chord lying along the lid's line, as a
+        // stretch of contour next to a lid end does, leaves no other line steep enough).
+        for g in [0.25, 0.5, 0.75] {
+            let above = lid.closest_point(area.a + (area.b - area.a) * g);
+            tries.push((above, above + down, false));
+        }
         // Before a W3 verdict: a fan of lines from across the lid through points all along AB
         // (a pocket behind a corner is often reachable only on a narrow band of lines).
         for f in FAN_LID {
@@ -357,6 +375,7 @@ impl Run<'_> {
         );
         let mut first = None;
         let mut side_hit = None;
+        let mut grazed = None;
         for (on_lid, aim, theorem) in tries {
             if (aim - on_lid).norm() < 1e-9 {
                 continue;
@@ -378,6 +397,14 @@ impl Run<'_> {
                 }
                 Some(_) => {}
                 None => {
+                    if grazed.is_none()
+                        && let Some(p) = self.grazed
+                        && clear_of_ends(&p)
+                        && (self.crossed_chord(&area, (on_lid, dir), p.contact)
+                            || (theorem && self.between_ends(&area, p.contact)))
+                    {
+                        grazed = Some(p);
+                    }
                     // The probe's side met the area's own contour: a sensed point of it.
                     if side_hit.is_none()
                         && let Some(p) = self.side_contact()
@@ -392,6 +419,15 @@ impl Run<'_> {
                 break;
             }
         }
+        // Last resort for a lid's own area, which has no postures to trace from: a pass whose
+        // touch did not hold, on a face every line meets at a grazing angle. The tracing torque
+        // can hold what the insertion could not.
+        let lid_area = area.posture_a.is_none() && area.posture_b.is_none();
+        let first = first.or(if side_hit.is_none() && lid_area {
+            grazed
+        } else {
+            None
+        });
         let Some(first) = first else {
             if let Some(p) = side_hit {
                 // No tip reached the area, but the probe's side touched its contour: that point
@@ -573,6 +609,7 @@ impl Run<'_> {
 
     /// An initial pass: move above the lid on the line and insert. Returns the tip contact.
     fn pass(&mut self, lid: Segment, on_lid: Vec2, dir: Vec2) -> Option<Posture> {
+        self.grazed = None;
         let l = self.probe.arm().probe_m;
         let d = (lid.b - lid.a).normalize();
         let down = Vec2::new(d.y, -d.x);
@@ -602,6 +639,14 @@ impl Run<'_> {
             return None;
         }
         let s = self.probe.sensors();
+        if !s.in_contact() {
+            // The tip touched, but the touch did not hold: at the tip's end, as far as known.
+            self.grazed = Some(Posture {
+                joint: s.joint_pos,
+                contact: s.joint_pos + s.probe_dir * l,
+            });
+            return None;
+        }
         let tip = Self::tip_point(s)?;
         if s.contacts.iter().any(|c| c.face != crate::probe::Face::Tip) {
             return None;
@@ -693,7 +738,7 @@ impl Run<'_> {
             let mut start = d;
             if !first_leg {
                 // Back to the local concave point through F for the other direction.
-                match self.reapproach(lid, d, t, Touch::MustHold) {
+                match self.reapproach(lid, d, t, Line::Own, Touch::MustHold) {
                     Some(p) => start = p,
                     None => {
                         let fin = self.end_posture(area, choice.dest);
@@ -721,9 +766,30 @@ impl Run<'_> {
 
     /// Put the tip back on the point of posture `d` with the probe along `t`: through `F` to
     /// just behind it, then insert. `None` if the way is blocked or the tip lands elsewhere.
-    fn reapproach(&mut self, lid: Segment, d: Posture, t: Vec2, touch: Touch) -> Option<Posture> {
+    fn reapproach(
+        &mut self,
+        lid: Segment,
+        d: Posture,
+        t: Vec2,
+        line: Line,
+        touch: Touch,
+    ) -> Option<Posture> {
         let l = self.probe.arm().probe_m;
-        let back = REAPPROACH_BACK_M;
+        let clear = self.cfg.approach_clearance_m;
+        let up = {
+            let e = (lid.b - lid.a).normalize();
+            Vec2::new(-e.y, e.x)
+        };
+        // Start `REAPPROACH_BACK_M` behind the point on the probe's line. A line the probe has
+        // not lain on may meet the surface anywhere below the lid: start where the tip is
+        // `clear` above the lid's line and insert all the way.
+        let sink = -t.dot(&up);
+        let depth = (lid.a - d.contact).dot(&up);
+        let back = if line == Line::Turned && sink > 1e-3 {
+            REAPPROACH_BACK_M.max((depth + clear) / sink)
+        } else {
+            REAPPROACH_BACK_M
+        };
         if !self.go_to(lid, d.contact - t * (l + back), angle_of(t)) {
             return None;
         }
@@ -894,7 +960,7 @@ impl Run<'_> {
                     // where no pulling direction keeps it down. Come back to the point with the
                     // probe tilted along the pulling direction (the tip trailing) and try again.
                     let t = -v;
-                    if let Some(p) = self.reapproach(lid, d, t, Touch::MustHold) {
+                    if let Some(p) = self.reapproach(lid, d, t, Line::Turned, Touch::MustHold) {
                         let (to_b, to_a) = pulling_directions(t, self.cfg.lean_rad);
                         let again = if dest == Destination::A { to_a } else { to_b };
                         self.out.counters.tilted_retries += 1;
@@ -950,7 +1016,8 @@ impl Run<'_> {
                     t0.x * a.cos() - t0.y * a.sin(),
                     t0.x * a.sin() + t0.y * a.cos(),
                 );
-                let Some(start) = self.reapproach(lid, p, t, Touch::MayGraze) else {
+                let line = if turn == 0.0 { Line::Own } else { Line::Turned };
+                let Some(start) = self.reapproach(lid, p, t, line, Touch::MayGraze) else {
                     continue;
                 };
                 let (to_b, to_a) = pulling_directions(t, self.cfg.lean_rad);
