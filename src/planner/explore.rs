@@ -1,5 +1,6 @@
-//! The exploration loop: areas from a depth-first queue; for each, the `W2` test, the initial
-//! pass (or `W3`), the bisection search, tracing towards `A` and `B` with registration of what
+//! The exploration loop: areas widest first; for each, the `W2` test and the known closure, the
+//! initial passes (Theorem 1's, then further lines and traces from the area's ends before a
+//! `W3` verdict), the bisection search, tracing towards `A` and `B` with registration of what
 //! is left, and the infinite-loop escape. Every run ends: budgets stop it as incomplete.
 
 use super::area::{Area, Destination, Posture, v_side};

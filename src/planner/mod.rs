@@ -2,8 +2,9 @@
 //! interface.
 //!
 //! This module depends on [`crate::geometry`] and [`crate::probe`] only: it never sees a world,
-//! the oracle or the simulation (`tests/layering.rs` checks the imports). So far it holds the
-//! paper's pure pieces, each a direct reading of a definition or theorem:
+//! the oracle or the simulation (`tests/layering.rs` checks the imports). [`explore`] is the
+//! loop, [`naive`] the pushing baseline; the rest are the paper's pure pieces, each a direct
+//! reading of a definition or theorem (and one rule of ours, [`known`]):
 //! - [`area`]: unknown-area records `(A, B, posture1, posture2)`, the orientation rule (`V`), the
 //!   registration rule of 4.3.3 and the `W2` closure;
 //! - [`regions`]: `G` (quadrangle, two triangles, single posture), `V`, the wedge `T`, the initial
