@@ -152,6 +152,10 @@ const FAN_CHORD: [f64; 3] = [0.15, 0.5, 0.85];
 /// Turning steps of a pivot pass line, each moving its far end by this many `eps`.
 const PIVOT_STEP_EPS: f64 = 0.75;
 
+/// Distances of the pivot points from each end along the chord, in `eps` (at most a quarter
+/// of the chord).
+const PIVOT_EPS: [f64; 3] = [1.0, 2.0, 4.0];
+
 /// Turns of the pivot pass lines about each end, in steps.
 const PIVOT_STEPS: [f64; 6] = [1.0, 2.0, 3.0, 5.0, 8.0, 13.0];
 
@@ -538,8 +542,8 @@ impl Run<'_> {
         ok
     }
 
-    /// Pass lines turned about the ends: for each end `E`, lines through the chord point `eps`
-    /// from `E` (at most a quarter of the chord), starting along the chord towards the other end
+    /// Pass lines turned about the ends: for each end `E`, lines through the chord points 1, 2
+    /// and 4 `eps` from `E` (at most a quarter of the chord), starting along the chord towards the other end
     /// and turned so that end moves beyond the chord, by 1, 2, 3, 5, 8 and 13 steps that each
     /// move it `0.75 eps`, and by the steepest turn the lid allows (the line just inside either
     /// lid end). Lines that would cross the lid's line outside the lid are left out. Returned as
@@ -564,8 +568,12 @@ impl Run<'_> {
             normal
         };
         let mut out = Vec::new();
-        for (end, other) in [(area.b, area.a), (area.a, area.b)] {
-            let pivot = end + (other - end) / width * self.eps.min(0.25 * width);
+        let pivots = [(area.b, area.a), (area.a, area.b)]
+            .into_iter()
+            .flat_map(|(end, other)| PIVOT_EPS.map(|m| (end, other, m)));
+        for (end, other, m) in pivots {
+            // A sensed end lies up to a few `eps` from the corner it stands for.
+            let pivot = end + (other - end) / width * (m * self.eps).min(0.25 * width);
             let reach = (other - pivot).norm();
             let step = PIVOT_STEP_EPS * self.eps / reach;
             let d0 = (other - pivot) / reach;
