@@ -249,6 +249,12 @@ pub fn explore(
     run.out
 }
 
+/// `v` turned by `a` radians, counter-clockwise positive.
+fn turned(v: Vec2, a: f64) -> Vec2 {
+    let (sin, cos) = a.sin_cos();
+    Vec2::new(v.x * cos - v.y * sin, v.x * sin + v.y * cos)
+}
+
 /// Remove and return the widest area (by chord), the latest registered among equals.
 fn pop_widest(stack: &mut Vec<Area>) -> Option<Area> {
     let i = (0..stack.len()).rev().max_by(|&i, &j| {
@@ -583,13 +589,7 @@ impl Run<'_> {
                 .iter()
                 .map(|&k| step * k)
                 .filter(|&a| a <= PIVOT_MAX_RAD)
-                .map(|a| {
-                    let a = sense * a;
-                    Vec2::new(
-                        d0.x * a.cos() - d0.y * a.sin(),
-                        d0.x * a.sin() + d0.y * a.cos(),
-                    )
-                })
+                .map(|a| turned(d0, sense * a))
                 .collect();
             // The steepest turn the lid allows: the line just inside each end of the lid.
             for (l_end, l_other) in [(lid.a, lid.b), (lid.b, lid.a)] {
@@ -1007,24 +1007,14 @@ impl Run<'_> {
             // The posture's own line first, then that line turned about the contact so the
             // joint moves to the free side (a line that grazed a corner on its way in clears it).
             let side = {
-                let rot = |a: f64| {
-                    Vec2::new(
-                        t0.x * a.cos() - t0.y * a.sin(),
-                        t0.x * a.sin() + t0.y * a.cos(),
-                    )
-                };
-                let v = |a: f64| v_side(area.a, area.b, p.contact - rot(a) * l);
+                let v = |a: f64| v_side(area.a, area.b, p.contact - turned(t0, a) * l);
                 if v(0.01) >= v(-0.01) { 1.0 } else { -1.0 }
             };
             for turn in END_TRACE_TURNS_RAD {
                 if self.over_budget() {
                     return false;
                 }
-                let a = side * turn;
-                let t = Vec2::new(
-                    t0.x * a.cos() - t0.y * a.sin(),
-                    t0.x * a.sin() + t0.y * a.cos(),
-                );
+                let t = turned(t0, side * turn);
                 let line = if turn == 0.0 { Line::Own } else { Line::Turned };
                 let Some(start) = self.reapproach(lid, p, t, line, Touch::MayGraze) else {
                     continue;
