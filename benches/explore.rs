@@ -12,7 +12,7 @@ use pullsense::batch::{BatchJob, RandomSpec, random_worlds, run_batch};
 use pullsense::config::Config;
 use pullsense::eval::{Backend, RunSettings};
 use pullsense::ideal::IdealProbe;
-use pullsense::planner::explore::explore;
+use pullsense::planner::explore;
 use pullsense::sim::Rig;
 use pullsense::world::{Family, World};
 use std::hint::black_box;

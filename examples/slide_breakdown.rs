@@ -7,7 +7,7 @@
 
 use pullsense::config::Config;
 use pullsense::geometry::Vec2;
-use pullsense::planner::explore::explore;
+use pullsense::planner::explore;
 use pullsense::probe::{
     ArmGeometry, MotionOutcome, Probe, RotationFreedom, Sensors, TraceCommand, TraceControl, Turn,
 };

@@ -84,7 +84,7 @@ fn pulling_succeeds_at_every_friction_setting() {
             );
             println!("{what}");
             assert_eq!((r.mu_s, r.mu_k), (mu_s, mu_k));
-            assert_eq!(r.status, "complete", "{what}");
+            assert_eq!(r.status, pullsense::eval::RunStatus::Complete, "{what}");
             assert!(m.coverage >= 0.95, "{what}");
             assert!(r.pushing_slide_m <= 1e-3, "{what}");
             assert_eq!(r.jam_events, 0, "{what}");
@@ -104,6 +104,10 @@ fn pushing_baseline_falls_behind_with_friction() {
         "mean coverage at {:?}: naive {n:.3}, pulling {p:.3}",
         high[0]
     );
-    assert!(naive[0].iter().all(|r| r.strategy == "naive"));
+    assert!(
+        naive[0]
+            .iter()
+            .all(|r| r.strategy == pullsense::eval::Strategy::Naive)
+    );
     assert!(n < 0.5 * p, "naive {n:.3} vs pulling {p:.3}");
 }

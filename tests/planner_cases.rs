@@ -6,7 +6,7 @@ mod common;
 
 use pullsense::geometry::Vec2;
 use pullsense::ideal::IdealProbe;
-use pullsense::planner::explore::{Exploration, PlannerConfig, Status, explore};
+use pullsense::planner::{Exploration, PlannerConfig, Status, explore};
 use pullsense::probe::{
     ArmGeometry, MotionEnd, MotionOutcome, Probe, RotationFreedom, Sensors, TraceCommand,
     TraceControl, Turn,
@@ -114,7 +114,7 @@ fn a_tip_that_leaves_the_surface_is_case_2_3_and_the_rest_is_registered() {
     );
     let (out, injected) = explore_with("round-bowl", Fault::LoseContact { nth: 0, after: 5 });
     assert!(injected);
-    assert!(out.counters.case2_3 > 0, "{:?}", out.counters);
+    assert!(out.cases.left_free > 0, "{:?}", out.cases);
     // What the lost trace did not reach became an area, and the run went on to finish it.
     assert!(out.counters.areas_registered > clean.counters.areas_registered);
     assert_eq!(out.status, Status::Complete, "{:?}", out.counters);
@@ -138,7 +138,7 @@ fn a_trace_that_stops_by_itself_is_case_4_and_the_rest_is_registered() {
         },
     );
     assert!(injected);
-    assert!(out.counters.case4 > 0, "{:?}", out.counters);
+    assert!(out.cases.stalled > 0, "{:?}", out.cases);
     assert!(out.counters.areas_registered > clean.counters.areas_registered);
     assert_eq!(out.status, Status::Complete, "{:?}", out.counters);
 }

@@ -4,7 +4,7 @@
 mod common;
 
 use pullsense::config::Config;
-use pullsense::eval::{Backend, RunSettings, run_world};
+use pullsense::eval::{Backend, RunSettings, RunStatus, run_world};
 
 fn run_ideal(w: &pullsense::world::World) -> pullsense::eval::RunOutput {
     run_world(
@@ -24,7 +24,7 @@ fn every_hand_made_world_is_traced_by_pulling() {
         let r = &out.record;
         let name = &r.world;
         let m = &r.metrics;
-        assert_eq!(r.status, "complete", "{name}");
+        assert_eq!(r.status, pullsense::eval::RunStatus::Complete, "{name}");
         assert!(m.coverage >= 0.99, "{name}: coverage {}", m.coverage);
         assert!(
             m.shape_error_max_m <= 5e-4,
@@ -47,7 +47,7 @@ fn every_hand_made_world_ends_with_a_scored_record() {
         let out = run_ideal(&w);
         let r = &out.record;
         assert!(
-            r.status == "complete" || r.status == "incomplete",
+            matches!(r.status, RunStatus::Complete | RunStatus::Incomplete),
             "{}: {}",
             r.world,
             r.status
@@ -93,25 +93,53 @@ fn every_hand_made_world_ends_with_a_scored_record() {
             "sim_time_s",
             "steps",
             "wall_time_s",
+            "primitives",
+            "cases",
+            "found_by",
         ] {
             assert!(json.get(key).is_some(), "record lacks {key}");
         }
+        // How the result was found: the cases add up to the traces that gained something, and
+        // every area a pass entered is counted under its family.
+        for key in ["1", "2-1", "2-2", "2-3", "3", "4"] {
+            assert!(json["cases"].get(key).is_some(), "cases lacks {key}");
+        }
+        let k = r.cases;
+        let cases =
+            k.reached + k.jump_inside + k.jump_outside + k.left_free + k.pushing + k.stalled;
+        assert!(
+            cases <= r.traces,
+            "{}: {cases} cases, {} traces",
+            r.world,
+            r.traces
+        );
+        assert!(cases > 0, "{}", r.world);
+        let entered: u64 = r.found_by.passes.values().sum();
+        assert!(entered > 0, "{}: {:?}", r.world, r.found_by);
+        assert_eq!(
+            json["found_by"]["passes"].as_object().unwrap().len(),
+            8,
+            "every family is listed, even at zero"
+        );
+        assert!(r.primitives >= r.insertions + r.swings + r.traces);
     }
 }
 
 #[test]
 fn the_tracing_cases_and_the_escape_occur_across_the_hand_made_and_some_random_worlds() {
     use pullsense::world::{Family, World, generate};
-    let mut total = pullsense::planner::explore::PlannerCounters::default();
+    let mut total = pullsense::planner::PlannerCounters::default();
+    let mut cases = pullsense::planner::CaseCounts::default();
     let hand = common::world_files().into_iter().map(|f| common::load(&f));
     let random = (0..25).map(|seed| World::from_file(&generate(seed, Family::Mixed)).unwrap());
     for w in hand.chain(random) {
         let out = run_ideal(&w);
-        let c = out.exploration.expect("explored").counters;
-        total.case1 += c.case1;
-        total.case2_1 += c.case2_1;
-        total.case2_2 += c.case2_2;
-        total.case3 += c.case3;
+        let exp = out.exploration.expect("explored");
+        let (c, k) = (exp.counters, exp.cases);
+        cases.reached += k.reached;
+        cases.jump_inside += k.jump_inside;
+        cases.jump_outside += k.jump_outside;
+        cases.pushing += k.pushing;
         total.escapes += c.escapes;
         total.w2_closures += c.w2_closures;
         total.w3_verdicts += c.w3_verdicts;
@@ -121,8 +149,8 @@ fn the_tracing_cases_and_the_escape_occur_across_the_hand_made_and_some_random_w
     // Cases 2-3 and 4 do not occur on these worlds with the ideal backend (its tip never
     // loses the surface and never stalls).
     assert!(
-        total.case1 > 0 && total.case2_1 > 0 && total.case2_2 > 0 && total.case3 > 0,
-        "{total:?}"
+        cases.reached > 0 && cases.jump_inside > 0 && cases.jump_outside > 0 && cases.pushing > 0,
+        "{cases:?}"
     );
     assert!(
         total.escapes > 0

@@ -25,7 +25,7 @@ fn a_probe_standing_normal_to_a_tread_is_tilted_and_the_steps_are_traced() {
     // On the flat treads the search ends with the probe near the normal, where pulling lifts
     // the tip at once; the tilted retry is what lets the trace hold.
     assert!(c.tilted_retries > 0, "{c:?}");
-    assert_eq!(r.status, "complete", "{c:?}");
+    assert_eq!(r.status, pullsense::eval::RunStatus::Complete, "{c:?}");
     assert!(
         r.metrics.coverage >= 0.95,
         "coverage {}",
@@ -48,7 +48,7 @@ fn a_slot_met_only_at_grazing_angles_is_traced_from_its_ends() {
     // No insertion holds on the slot's walls (every line into the slot meets them at a grazing
     // angle); the traces from the ends of the areas left there are what reach them.
     assert!(c.end_traces > 0, "{c:?}");
-    assert_eq!(r.status, "complete", "{c:?}");
+    assert_eq!(r.status, pullsense::eval::RunStatus::Complete, "{c:?}");
     assert!(
         r.metrics.coverage >= 0.95,
         "coverage {}",

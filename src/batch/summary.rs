@@ -3,7 +3,7 @@
 
 use super::{percentile, wilson_interval};
 use crate::config::SuccessCriteria;
-use crate::eval::RunRecord;
+use crate::eval::{RunRecord, RunStatus};
 use serde::Serialize;
 use std::fmt;
 
@@ -67,7 +67,7 @@ impl Summary {
     pub fn of(records: &[RunRecord], success: &SuccessCriteria) -> Summary {
         let n = records.len() as u64;
         let successes = records.iter().filter(|r| r.succeeded(success)).count() as u64;
-        let count = |s: &str| records.iter().filter(|r| r.status == s).count() as u64;
+        let count = |s: RunStatus| records.iter().filter(|r| r.status == s).count() as u64;
         let col = |f: fn(&RunRecord) -> f64| records.iter().map(f).collect::<Vec<f64>>();
         let coverage = col(|r| r.metrics.coverage);
         let shape = col(|r| r.metrics.shape_error_max_m);
@@ -82,10 +82,10 @@ impl Summary {
                 successes as f64 / n as f64
             },
             success_ci: wilson_interval(successes, n),
-            complete: count("complete"),
-            incomplete: count("incomplete"),
-            diverged: count("diverged"),
-            errors: count("error"),
+            complete: count(RunStatus::Complete),
+            incomplete: count(RunStatus::Incomplete),
+            diverged: count(RunStatus::Diverged),
+            errors: count(RunStatus::Error),
             coverage_mean: mean(&coverage),
             coverage_p5: percentile(&coverage, 0.05),
             coverage_min: percentile(&coverage, 0.0),

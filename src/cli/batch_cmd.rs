@@ -7,7 +7,7 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use pullsense::batch::{BatchJob, BatchRecord, Summary, run_batch};
 use pullsense::config::Config;
-use pullsense::eval::RunSettings;
+use pullsense::eval::{RunSettings, RunStatus};
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 
@@ -97,7 +97,7 @@ pub fn execute(exec: Execution<'_>) -> anyhow::Result<Vec<BatchRecord>> {
 pub fn report_failures(records: &[BatchRecord]) -> bool {
     let bad: Vec<&BatchRecord> = records
         .iter()
-        .filter(|r| matches!(r.run.status.as_str(), "error" | "diverged"))
+        .filter(|r| matches!(r.run.status, RunStatus::Error | RunStatus::Diverged))
         .collect();
     for r in bad.iter().take(10) {
         println!(

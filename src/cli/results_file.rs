@@ -158,8 +158,8 @@ fn check_belongs(
     let r = &rec.run;
     let cfg = &job.settings.config.rig;
     let same = r.world == job.world.name()
-        && r.backend == job.settings.backend.name()
-        && r.strategy == job.settings.strategy.name()
+        && r.backend == job.settings.backend
+        && r.strategy == job.settings.strategy
         && r.seed == job.settings.seed
         && r.mu_s == cfg.mu_s
         && r.mu_k == cfg.mu_k

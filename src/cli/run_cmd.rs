@@ -4,7 +4,7 @@ use super::io::{load_world, write_text};
 use super::overrides::{FrictionArgs, PlanArgs};
 use clap::Args;
 use pullsense::config::Config;
-use pullsense::eval::{RunSettings, run_world};
+use pullsense::eval::{RunSettings, RunStatus, run_world};
 use pullsense::render::render_exploration;
 use std::path::PathBuf;
 
@@ -73,17 +73,40 @@ pub fn run(args: RunArgs, config: &Config) -> anyhow::Result<i32> {
         r.stick_slip_events
     );
     if let Some(exp) = &out.exploration {
-        let c = exp.counters;
+        let (c, k) = (exp.counters, exp.cases);
         println!(
             "  cases: 1:{} 2-1:{} 2-2:{} 2-3:{} 3:{} 4:{}; W2 closures {}, W3 verdicts {}",
-            c.case1,
-            c.case2_1,
-            c.case2_2,
-            c.case2_3,
-            c.case3,
-            c.case4,
+            k.reached,
+            k.jump_inside,
+            k.jump_outside,
+            k.left_free,
+            k.pushing,
+            k.stalled,
             c.w2_closures,
             c.w3_verdicts
+        );
+        let named = |m: Vec<(&str, u64)>| {
+            m.iter()
+                .map(|(n, k)| format!("{n} {k}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        println!(
+            "  found by: {}; rescued by: {}",
+            named(
+                exp.found_by
+                    .passes
+                    .iter()
+                    .map(|(p, k)| (p.name(), *k))
+                    .collect()
+            ),
+            named(
+                exp.found_by
+                    .fallbacks
+                    .iter()
+                    .map(|(f, k)| (f.name(), *k))
+                    .collect()
+            )
         );
     }
     println!(
@@ -97,5 +120,5 @@ pub fn run(args: RunArgs, config: &Config) -> anyhow::Result<i32> {
         write_text(path, &render_exploration(&world, touch, exp, r))?;
         println!("  wrote {}", path.display());
     }
-    Ok(if r.status == "error" { 1 } else { 0 })
+    Ok(if r.status == RunStatus::Error { 1 } else { 0 })
 }

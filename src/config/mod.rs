@@ -10,7 +10,7 @@ pub use probe::ProbeConfig;
 pub use success::SuccessCriteria;
 
 use crate::oracle::OracleConfig;
-use crate::planner::explore::PlannerConfig;
+use crate::planner::PlannerConfig;
 use crate::sim::RigConfig;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -66,6 +66,7 @@ impl Config {
     /// Check every field against its rule; the message names the field.
     pub fn validate(&self) -> Result<(), String> {
         self.rig.validate()?;
+        self.planner.validate()?;
         self.success.validate()?;
         let o = &self.oracle;
         if !(o.spacing_m > 0.0 && o.spacing_m <= 0.01) {
@@ -110,5 +111,14 @@ mod tests {
         assert!(e.to_string().contains("rig.mu_k"), "{e}");
         let e = Config::from_toml_str("[rig.probe]\nradus_m = 1.0\n", "c.toml").unwrap_err();
         assert!(e.to_string().contains("radus_m"), "{e}");
+        let e = Config::from_toml_str("[planner]\npasses = [\"fan\", \"sideways\"]\n", "c.toml")
+            .unwrap_err();
+        assert!(
+            e.to_string().contains("sideways") && e.to_string().contains("line 2"),
+            "{e}"
+        );
+        let e = Config::from_toml_str("[planner]\npasses = [\"fan\", \"fan\"]\n", "c.toml")
+            .unwrap_err();
+        assert!(e.to_string().contains("planner.passes"), "{e}");
     }
 }

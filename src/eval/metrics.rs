@@ -2,7 +2,7 @@
 
 use crate::geometry::{Polyline, Segment, Vec2};
 use crate::oracle::Touchability;
-use crate::planner::explore::Exploration;
+use crate::planner::Exploration;
 use crate::world::World;
 
 /// What the planner's output is worth, by the definitions in the README.

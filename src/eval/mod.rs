@@ -6,5 +6,5 @@ mod record;
 mod run;
 
 pub use metrics::{Metrics, score};
-pub use record::RunRecord;
+pub use record::{RunRecord, RunStatus};
 pub use run::{Backend, RunOutput, RunSettings, Strategy, run_world};

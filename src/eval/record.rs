@@ -1,8 +1,50 @@
 //! The run record: one line of `--json` output and of batch files (field names are a promise).
 
 use super::Metrics;
+use super::run::{Backend, Strategy};
 use crate::config::SuccessCriteria;
+use crate::planner::{CaseCounts, FoundBy};
 use serde::{Deserialize, Serialize};
+
+/// How a run ended, as recorded.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum RunStatus {
+    /// The planner left no unknown area.
+    Complete,
+    /// A budget stopped the planner with areas left.
+    Incomplete,
+    /// The simulation produced non-finite state.
+    Diverged,
+    /// The run could not be made (a rig error or a panic); see `error`.
+    Error,
+}
+
+impl RunStatus {
+    /// Every status, in report order.
+    pub const ALL: [RunStatus; 4] = [
+        RunStatus::Complete,
+        RunStatus::Incomplete,
+        RunStatus::Diverged,
+        RunStatus::Error,
+    ];
+
+    /// The name in records.
+    pub fn name(self) -> &'static str {
+        match self {
+            RunStatus::Complete => "complete",
+            RunStatus::Incomplete => "incomplete",
+            RunStatus::Diverged => "diverged",
+            RunStatus::Error => "error",
+        }
+    }
+}
+
+impl std::fmt::Display for RunStatus {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
 
 /// One run, as written by `pullsense run --json`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -10,9 +52,9 @@ pub struct RunRecord {
     /// World name.
     pub world: String,
     /// `ideal` or `physics`.
-    pub backend: String,
+    pub backend: Backend,
     /// `pulling` or `naive`.
-    pub strategy: String,
+    pub strategy: Strategy,
     /// Seed (sensor noise).
     pub seed: u64,
     /// Static friction.
@@ -26,7 +68,7 @@ pub struct RunRecord {
     /// Probe radius, metres (0 on the ideal backend).
     pub probe_radius_m: f64,
     /// `complete`, `incomplete`, `diverged` or `error`.
-    pub status: String,
+    pub status: RunStatus,
     /// The error, when `status` is `error`.
     pub error: Option<String>,
     /// The scores against the oracle (`contour_length_m` … `shape_error_mean_m`, flattened).
@@ -52,6 +94,15 @@ pub struct RunRecord {
     pub escapes: u64,
     /// Areas registered.
     pub areas_registered: u64,
+    /// Every primitive motion, rotation-freedom probes included.
+    #[serde(default)]
+    pub primitives: u64,
+    /// How often each tracing case occurred (`"1"`, `"2-1"`, `"2-2"`, `"2-3"`, `"3"`, `"4"`).
+    #[serde(default)]
+    pub cases: CaseCounts,
+    /// Which pass family entered, or which fallback rescued, how many areas.
+    #[serde(default)]
+    pub found_by: FoundBy,
     /// Simulated time, seconds.
     pub sim_time_s: f64,
     /// Steps (physics steps, or geometric steps on the ideal backend).
@@ -65,8 +116,8 @@ impl RunRecord {
     pub fn succeeded(&self, c: &SuccessCriteria) -> bool {
         let m = &self.metrics;
         let touchable = m.touchable_length_m.max(f64::MIN_POSITIVE);
-        (!c.require_complete || self.status == "complete")
-            && matches!(self.status.as_str(), "complete" | "incomplete")
+        (!c.require_complete || self.status == RunStatus::Complete)
+            && matches!(self.status, RunStatus::Complete | RunStatus::Incomplete)
             && m.coverage >= c.min_coverage
             && m.shape_error_max_m <= c.max_shape_error_m
             && m.false_w3_m / touchable <= c.max_false_w3_frac

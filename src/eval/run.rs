@@ -1,11 +1,11 @@
 //! One run: build the backend, explore, score, and fill the record.
 
-use super::{Metrics, RunRecord, score};
+use super::{Metrics, RunRecord, RunStatus, score};
 use crate::config::Config;
 use crate::ideal::IdealProbe;
 use crate::oracle::{Touchability, touchability};
-use crate::planner::explore::{Exploration, Status, explore};
 use crate::planner::naive::explore_naive;
+use crate::planner::{Exploration, Status, explore};
 use crate::probe::{Probe, Sensors};
 use crate::sim::Rig;
 use crate::world::World;
@@ -13,7 +13,9 @@ use serde::{Deserialize, Serialize};
 use std::time::Instant;
 
 /// Which probe the planner drives.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, Default,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum Backend {
     /// Exact geometry, no dynamics (zero-thickness probe).
@@ -33,6 +35,12 @@ impl Backend {
     }
 }
 
+impl std::fmt::Display for Backend {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 impl std::str::FromStr for Backend {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
@@ -45,7 +53,9 @@ impl std::str::FromStr for Backend {
 }
 
 /// Which planner drives the probe.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, Default,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum Strategy {
     /// The pulling-motion algorithm of Kaneko & Tsuji.
@@ -62,6 +72,12 @@ impl Strategy {
             Strategy::Pulling => "pulling",
             Strategy::Naive => "naive",
         }
+    }
+}
+
+impl std::fmt::Display for Strategy {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
     }
 }
 
@@ -118,8 +134,8 @@ pub fn run_world(world: &World, settings: &RunSettings) -> RunOutput {
     rig_cfg.noise_seed = settings.seed;
     let mut record = RunRecord {
         world: world.name().to_string(),
-        backend: settings.backend.name().to_string(),
-        strategy: settings.strategy.name().to_string(),
+        backend: settings.backend,
+        strategy: settings.strategy,
         seed: settings.seed,
         mu_s: rig_cfg.mu_s,
         mu_k: rig_cfg.mu_k,
@@ -130,7 +146,7 @@ pub fn run_world(world: &World, settings: &RunSettings) -> RunOutput {
         } else {
             rig_cfg.probe.radius_m
         },
-        status: "error".to_string(),
+        status: RunStatus::Error,
         error: None,
         metrics: Metrics::default(),
         pushing_slide_m: 0.0,
@@ -143,6 +159,9 @@ pub fn run_world(world: &World, settings: &RunSettings) -> RunOutput {
         traces: 0,
         escapes: 0,
         areas_registered: 0,
+        primitives: 0,
+        cases: Default::default(),
+        found_by: Default::default(),
         sim_time_s: 0.0,
         steps: 0,
         wall_time_s: 0.0,
@@ -211,13 +230,12 @@ pub fn run_world(world: &World, settings: &RunSettings) -> RunOutput {
     let m = score(world, &touch, &exp);
     record.probe_length_m = arm.probe_m;
     record.status = if !ok {
-        "diverged"
+        RunStatus::Diverged
     } else if exp.status == Status::Complete {
-        "complete"
+        RunStatus::Complete
     } else {
-        "incomplete"
-    }
-    .to_string();
+        RunStatus::Incomplete
+    };
     record.metrics = m;
     record.pushing_slide_m = inst.pushing_slide_m;
     record.approach_slide_m = inst.approach_slide_m;
@@ -230,6 +248,9 @@ pub fn run_world(world: &World, settings: &RunSettings) -> RunOutput {
     record.traces = c.traces;
     record.escapes = c.escapes;
     record.areas_registered = c.areas_registered;
+    record.primitives = c.primitives;
+    record.cases = exp.cases;
+    record.found_by = exp.found_by.clone();
     record.sim_time_s = sim_time;
     record.steps = steps;
     record.wall_time_s = t0.elapsed().as_secs_f64();

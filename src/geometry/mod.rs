@@ -36,6 +36,13 @@ pub fn unit(a: f64) -> Vec2 {
     v2(a.cos(), a.sin())
 }
 
+/// `v` turned by `a` radians, counter-clockwise positive.
+#[inline]
+pub fn turned(v: Vec2, a: f64) -> Vec2 {
+    let (sin, cos) = a.sin_cos();
+    v2(v.x * cos - v.y * sin, v.x * sin + v.y * cos)
+}
+
 /// `a` wrapped into `(-pi, pi]`.
 pub fn wrap_pi(a: f64) -> f64 {
     let two_pi = std::f64::consts::TAU;

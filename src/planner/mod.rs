@@ -3,8 +3,9 @@
 //!
 //! This module depends on [`crate::geometry`] and [`crate::probe`] only: it never sees a world,
 //! the oracle or the simulation (`tests/layering.rs` checks the imports). [`explore`] is the
-//! loop, [`naive`] the pushing baseline; the rest are the paper's pure pieces, each a direct
-//! reading of a definition or theorem (and one rule of ours, [`known`]):
+//! loop, as a folder of parts; [`naive`] the pushing baseline; [`exploration`] what both
+//! return; [`config`] every parameter and the named rules. The rest are the paper's pure pieces,
+//! each a direct reading of a definition or theorem (and one rule of ours, [`known`]):
 //! - [`area`]: unknown-area records `(A, B, posture1, posture2)`, the orientation rule (`V`), the
 //!   registration rule of 4.3.3 and the `W2` closure;
 //! - [`regions`]: `G` (quadrangle, two triangles, single posture), `V`, the wedge `T`, the initial
@@ -14,8 +15,14 @@
 //!   torque sign of Theorem 4.
 
 pub mod area;
+pub mod config;
+pub mod exploration;
 pub mod explore;
 pub mod known;
 pub mod naive;
 pub mod regions;
 pub mod tracing;
+
+pub use config::{AreaOrder, Fallback, PassFamily, PlannerConfig};
+pub use exploration::{Case, CaseCounts, Exploration, FoundBy, PlannerCounters, Status};
+pub use explore::explore;

@@ -15,7 +15,7 @@
 //! are done.
 //! Like the pulling planner, it sees only the probe's sensors.
 
-use super::explore::{Exploration, Status};
+use super::exploration::{Exploration, Status};
 use crate::geometry::{Segment, Vec2, cross};
 use crate::probe::{MotionEnd, Probe, Sensors, TraceCommand, TraceControl};
 

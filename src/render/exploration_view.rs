@@ -4,7 +4,7 @@ use super::world_view::legend;
 use super::{Style, WorldPalette, draw_world};
 use crate::eval::RunRecord;
 use crate::oracle::Touchability;
-use crate::planner::explore::Exploration;
+use crate::planner::Exploration;
 use crate::world::World;
 
 const W1: &str = "#1f3fbf";

@@ -1,0 +1,420 @@
+//! The planner's parameters: every constant of the exploration loop, with its unit, and the
+//! named rules (pass families, fallbacks) in the order they are tried.
+//!
+//! Lengths are fractions or multiples of the world's `eps` unless their name ends in `_m`.
+//! Leaving a pass family or a fallback out of its list is an ablation; an unknown name is a
+//! configuration error.
+
+use serde::{Deserialize, Serialize};
+
+/// A family of insertion lines tried when entering an area (see `explore::passes`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PassFamily {
+    /// Theorem 1's line: through the middle of `lid ∩ G ∩ V` towards the middle of `AB`.
+    Theorem1,
+    /// When the lid misses `G ∩ V`: from the lid point nearest `AB`'s middle towards it.
+    GvMiss,
+    /// From Theorem 1's lid point towards the quarter points of `AB`.
+    QuarterAims,
+    /// From points spread along the lid towards `AB`'s middle.
+    LidToMiddle,
+    /// Straight in (along the lid's inward normal) from points of the lid.
+    LidDown,
+    /// Straight in above points of the area's own chord.
+    AboveChord,
+    /// A fan of lines from across the lid through points all along `AB`.
+    Fan,
+    /// Lines turned about chord points next to each end (the pivot ladder).
+    Pivot,
+}
+
+impl PassFamily {
+    /// Every family, in the default order.
+    pub const ALL: [PassFamily; 8] = [
+        PassFamily::Theorem1,
+        PassFamily::GvMiss,
+        PassFamily::QuarterAims,
+        PassFamily::LidToMiddle,
+        PassFamily::LidDown,
+        PassFamily::AboveChord,
+        PassFamily::Fan,
+        PassFamily::Pivot,
+    ];
+
+    /// The name used in configs and records.
+    pub fn name(self) -> &'static str {
+        match self {
+            PassFamily::Theorem1 => "theorem1",
+            PassFamily::GvMiss => "gv-miss",
+            PassFamily::QuarterAims => "quarter-aims",
+            PassFamily::LidToMiddle => "lid-to-middle",
+            PassFamily::LidDown => "lid-down",
+            PassFamily::AboveChord => "above-chord",
+            PassFamily::Fan => "fan",
+            PassFamily::Pivot => "pivot",
+        }
+    }
+}
+
+/// A rule that rescues an area (or a motion) when the passes alone would not.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Fallback {
+    /// Inside a pass: insert again when the first touch did not hold (the tip slipped off).
+    Reinsert,
+    /// A lid's own area with no tip contact: start from a touch that did not hold.
+    GrazedTouch,
+    /// No tip reached the area but the probe's side touched its contour: split it there.
+    SideSplit,
+    /// Before a `W3` verdict: trace from each end's posture towards the other end.
+    EndTraces,
+    /// Inside tracing: a trace whose tip lifted off at once is tried again with the probe tilted.
+    TiltedRetry,
+}
+
+impl Fallback {
+    /// Every fallback, in the default order.
+    pub const ALL: [Fallback; 5] = [
+        Fallback::Reinsert,
+        Fallback::GrazedTouch,
+        Fallback::SideSplit,
+        Fallback::EndTraces,
+        Fallback::TiltedRetry,
+    ];
+
+    /// The name used in configs and records.
+    pub fn name(self) -> &'static str {
+        match self {
+            Fallback::Reinsert => "reinsert",
+            Fallback::GrazedTouch => "grazed-touch",
+            Fallback::SideSplit => "side-split",
+            Fallback::EndTraces => "end-traces",
+            Fallback::TiltedRetry => "tilted-retry",
+        }
+    }
+}
+
+/// Which unknown area is taken next.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum AreaOrder {
+    /// The widest (by chord) first, the latest registered among equals: large stretches are
+    /// explored before the budget can go into a corner that keeps splitting.
+    #[default]
+    Widest,
+    /// The latest registered first (depth-first, the paper's recursion).
+    Latest,
+}
+
+/// The geometry of the pass-line families.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PassLinesConfig {
+    /// Smallest sine of the angle between a pass line and the lid for it to be tried, 0..1.
+    pub min_dive: f64,
+    /// `quarter-aims`: fractions of `AB` (from `A`) aimed at.
+    pub quarter_aims: Vec<f64>,
+    /// `lid-to-middle`: fractions of the lid (from `A0`) the lines start from.
+    pub lid_to_middle: Vec<f64>,
+    /// `lid-down`: fractions of the lid the straight-in lines start from.
+    pub lid_down: Vec<f64>,
+    /// `above-chord`: fractions of `AB` above which the straight-in lines start.
+    pub above_chord: Vec<f64>,
+    /// `fan`: fractions of the lid the lines start from.
+    pub fan_lid: Vec<f64>,
+    /// `fan`: fractions of `AB` the lines aim at.
+    pub fan_chord: Vec<f64>,
+    /// `pivot`: distances of the pivot points from each end along `AB`, in `eps`.
+    pub pivot_eps: Vec<f64>,
+    /// `pivot`: largest pivot distance, as a fraction of the chord.
+    pub pivot_max_chord_frac: f64,
+    /// `pivot`: one turning step moves the line's far end this many `eps`.
+    pub pivot_step_eps: f64,
+    /// `pivot`: the turns tried, in steps.
+    pub pivot_steps: Vec<f64>,
+    /// `pivot`: largest turn, radians.
+    pub pivot_max_rad: f64,
+    /// `pivot`: the steepest lines pass this many `eps` inside the lid's ends.
+    pub pivot_lid_inset_eps: f64,
+}
+
+impl Default for PassLinesConfig {
+    fn default() -> Self {
+        PassLinesConfig {
+            min_dive: 0.1,
+            quarter_aims: vec![0.25, 0.75],
+            lid_to_middle: vec![0.2, 0.5, 0.8],
+            lid_down: vec![0.35, 0.65],
+            above_chord: vec![0.25, 0.5, 0.75],
+            fan_lid: vec![0.1, 0.5, 0.9],
+            fan_chord: vec![0.15, 0.5, 0.85],
+            pivot_eps: vec![1.0, 2.0, 4.0],
+            pivot_max_chord_frac: 0.25,
+            pivot_step_eps: 0.75,
+            pivot_steps: vec![1.0, 2.0, 3.0, 5.0, 8.0, 13.0],
+            pivot_max_rad: 0.5,
+            pivot_lid_inset_eps: 0.25,
+        }
+    }
+}
+
+/// Tracing and the classification of its end.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TraceConfig {
+    /// Case 1: the tip is within this many `eps` of `P_fin`.
+    pub reach_eps: f64,
+    /// A tip contact farther than this many `eps` from the last one is a jump (Case 2).
+    pub jump_eps: f64,
+    /// Samples in a row without contact after which the probe has left into free space.
+    pub lost_samples: usize,
+    /// Traced points are kept this many `eps` apart.
+    pub point_spacing_eps: f64,
+    /// Case 2-1: a jump lands inside the area when beyond its chord by this many `eps`.
+    pub inside_margin_eps: f64,
+    /// Most end-joint travel of one trace, in multiples of (chord + probe length).
+    pub max_travel_factor: f64,
+    /// Most Case 2-1 continuations of one tracing motion.
+    pub max_continuations: usize,
+    /// `end-traces`: turns of an end's posture line about its contact, radians.
+    pub end_trace_turns_rad: Vec<f64>,
+}
+
+impl Default for TraceConfig {
+    fn default() -> Self {
+        TraceConfig {
+            reach_eps: 1.0,
+            jump_eps: 4.0,
+            lost_samples: 20,
+            point_spacing_eps: 0.25,
+            inside_margin_eps: 0.5,
+            max_travel_factor: 3.0,
+            max_continuations: 50,
+            end_trace_turns_rad: vec![0.0, 0.05, 0.1],
+        }
+    }
+}
+
+/// Insertions, bisection and free motion.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct MotionConfig {
+    /// An insertion goes at most this many probe lengths.
+    pub insert_reach_probes: f64,
+    /// `reinsert`: further insertions of a pass whose first touch did not last.
+    pub reinserts: usize,
+    /// Bisection: the fraction of the swing turned back (the "divide" step).
+    pub divide_frac: f64,
+    /// Bisection: a swing limit below this ends the search, radians.
+    pub min_swing_rad: f64,
+    /// A pass contact counts as beyond the chord up to this many `eps` before it.
+    pub chord_tol_eps: f64,
+    /// A re-approach starts with the tip this far behind the point, metres.
+    pub reapproach_back_m: f64,
+    /// A re-approach inserts this many `eps` past the point, and lands within as many of it.
+    pub reapproach_tol_eps: f64,
+    /// Tries of the get-clear ladder (retract, rise, back off) before a free move.
+    pub get_clear_tries: usize,
+}
+
+impl Default for MotionConfig {
+    fn default() -> Self {
+        MotionConfig {
+            insert_reach_probes: 2.0,
+            reinserts: 2,
+            divide_frac: 0.5,
+            min_swing_rad: 1e-3,
+            chord_tol_eps: 0.5,
+            reapproach_back_m: 0.005,
+            reapproach_tol_eps: 4.0,
+            get_clear_tries: 3,
+        }
+    }
+}
+
+/// The planner's parameters; lengths derive from the world's `eps` unless named `_m`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PlannerConfig {
+    /// Lean of the tracing direction from `-t*`, radians (inside `K`, so `v·t* = -cos(lean)`).
+    pub lean_rad: f64,
+    /// Most swing–divide–insert rounds of one bisection search.
+    pub max_bisections: usize,
+    /// Convergence of the bisection: the tip moved less than `eps ×` this, fraction.
+    pub converge_eps_frac: f64,
+    /// A contact point within `eps ×` this of an earlier one is "the same point", fraction.
+    pub same_point_eps_frac: f64,
+    /// How many times an area may come back before the escape splits it.
+    pub repeat_limit: usize,
+    /// The tip starts an insertion this far above the lid, metres.
+    pub approach_clearance_m: f64,
+    /// Most areas processed in one run (per lid).
+    pub max_areas: usize,
+    /// Most primitive motions in one run (every primitive, rotation-freedom probes included).
+    pub max_primitives: usize,
+    /// Simulated-time budget of one run, seconds.
+    pub max_sim_time_s: f64,
+    /// Which area is explored next.
+    pub area_order: AreaOrder,
+    /// The pass families, in the order they are tried.
+    pub passes: Vec<PassFamily>,
+    /// The fallbacks in use; `grazed-touch`, `side-split` and `end-traces` are tried in this
+    /// order when no pass entered an area (`reinsert` and `tilted-retry` act inside motions).
+    pub fallbacks: Vec<Fallback>,
+    /// The pass-line families' geometry.
+    pub lines: PassLinesConfig,
+    /// Tracing.
+    pub trace: TraceConfig,
+    /// Insertions, bisection and free motion.
+    pub motion: MotionConfig,
+}
+
+impl Default for PlannerConfig {
+    fn default() -> Self {
+        PlannerConfig {
+            lean_rad: std::f64::consts::FRAC_PI_4,
+            max_bisections: 12,
+            converge_eps_frac: 0.25,
+            same_point_eps_frac: 0.5,
+            repeat_limit: 2,
+            approach_clearance_m: 0.01,
+            max_areas: 400,
+            max_primitives: 6000,
+            max_sim_time_s: 7200.0,
+            area_order: AreaOrder::Widest,
+            passes: PassFamily::ALL.to_vec(),
+            fallbacks: Fallback::ALL.to_vec(),
+            lines: PassLinesConfig::default(),
+            trace: TraceConfig::default(),
+            motion: MotionConfig::default(),
+        }
+    }
+}
+
+impl PlannerConfig {
+    /// Whether `f` is in use.
+    pub fn uses(&self, f: Fallback) -> bool {
+        self.fallbacks.contains(&f)
+    }
+
+    /// Check the fields; the message names the field and the rule.
+    pub fn validate(&self) -> Result<(), String> {
+        let field =
+            |name: &str, rule: &str, v: String| Err(format!("field `planner.{name}`: {v} {rule}"));
+        if !(self.lean_rad > 0.0 && self.lean_rad < std::f64::consts::FRAC_PI_2) {
+            return field(
+                "lean_rad",
+                "is outside 0 < lean_rad < pi/2",
+                self.lean_rad.to_string(),
+            );
+        }
+        for (name, v) in [
+            ("converge_eps_frac", self.converge_eps_frac),
+            ("same_point_eps_frac", self.same_point_eps_frac),
+            ("approach_clearance_m", self.approach_clearance_m),
+            ("max_sim_time_s", self.max_sim_time_s),
+            ("lines.pivot_step_eps", self.lines.pivot_step_eps),
+            ("trace.reach_eps", self.trace.reach_eps),
+            ("trace.jump_eps", self.trace.jump_eps),
+            ("trace.max_travel_factor", self.trace.max_travel_factor),
+            (
+                "motion.insert_reach_probes",
+                self.motion.insert_reach_probes,
+            ),
+            ("motion.reapproach_back_m", self.motion.reapproach_back_m),
+            ("motion.reapproach_tol_eps", self.motion.reapproach_tol_eps),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return field(name, "must be a finite number > 0", v.to_string());
+            }
+        }
+        if !(0.0..1.0).contains(&self.lines.min_dive) {
+            return field(
+                "lines.min_dive",
+                "is outside 0 <= min_dive < 1",
+                self.lines.min_dive.to_string(),
+            );
+        }
+        if !(self.motion.divide_frac > 0.0 && self.motion.divide_frac < 1.0) {
+            return field(
+                "motion.divide_frac",
+                "is outside 0 < divide_frac < 1",
+                self.motion.divide_frac.to_string(),
+            );
+        }
+        for (name, list) in [
+            ("lines.quarter_aims", &self.lines.quarter_aims),
+            ("lines.lid_to_middle", &self.lines.lid_to_middle),
+            ("lines.lid_down", &self.lines.lid_down),
+            ("lines.above_chord", &self.lines.above_chord),
+            ("lines.fan_lid", &self.lines.fan_lid),
+            ("lines.fan_chord", &self.lines.fan_chord),
+        ] {
+            if let Some(v) = list.iter().find(|v| !(0.0..=1.0).contains(*v)) {
+                return field(name, "holds a fraction outside 0..=1", v.to_string());
+            }
+        }
+        if self.max_primitives == 0 || self.max_areas == 0 {
+            return field(
+                "max_primitives",
+                "and max_areas must be at least 1",
+                "0".into(),
+            );
+        }
+        for (i, p) in self.passes.iter().enumerate() {
+            if self.passes[..i].contains(p) {
+                return field("passes", "names a family twice", format!("`{}`", p.name()));
+            }
+        }
+        for (i, f) in self.fallbacks.iter().enumerate() {
+            if self.fallbacks[..i].contains(f) {
+                return field(
+                    "fallbacks",
+                    "names a fallback twice",
+                    format!("`{}`", f.name()),
+                );
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_match_the_serde_names() {
+        for p in PassFamily::ALL {
+            assert_eq!(
+                serde_json::to_string(&p).unwrap(),
+                format!("\"{}\"", p.name())
+            );
+        }
+        for f in Fallback::ALL {
+            assert_eq!(
+                serde_json::to_string(&f).unwrap(),
+                format!("\"{}\"", f.name())
+            );
+        }
+    }
+
+    #[test]
+    fn the_default_is_valid_and_bad_values_are_named() {
+        PlannerConfig::default().validate().unwrap();
+        let mut c = PlannerConfig::default();
+        c.passes.push(PassFamily::Fan);
+        assert!(c.validate().unwrap_err().contains("planner.passes"));
+        let mut c = PlannerConfig::default();
+        c.lines.fan_lid = vec![1.5];
+        assert!(c.validate().unwrap_err().contains("planner.lines.fan_lid"));
+        let mut c = PlannerConfig::default();
+        c.motion.divide_frac = 1.0;
+        assert!(
+            c.validate()
+                .unwrap_err()
+                .contains("planner.motion.divide_frac")
+        );
+    }
+}

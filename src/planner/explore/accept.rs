@@ -1,0 +1,144 @@
+//! Which contacts count: the rules that decide whether a sensed point is a new point of an
+//! area's own contour, for pass contacts and for the jumps of a trace.
+
+use super::super::area::Area;
+use super::passes::{Acceptance, PassLine};
+use crate::geometry::{Vec2, cross};
+
+/// The lengths the rules are measured in.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Scale {
+    /// The world's smoothness scale, metres.
+    pub eps: f64,
+    /// Two points closer than this are the same point, metres.
+    pub same_m: f64,
+    /// A pass contact counts as beyond the chord up to this far before it, metres.
+    pub chord_tol_m: f64,
+    /// A jump lands inside an area when this far beyond its chord, metres.
+    pub inside_margin_m: f64,
+}
+
+impl Scale {
+    /// Whether `p` and `q` are the same point.
+    pub fn same(&self, p: Vec2, q: Vec2) -> bool {
+        (p - q).norm() < self.same_m
+    }
+
+    /// A new point: not the same point as either end (otherwise a split there, or the
+    /// escape's, would hand back the same area).
+    pub fn clear_of_ends(&self, area: &Area, p: Vec2) -> bool {
+        (p - area.a).norm() > self.same_m && (p - area.b).norm() > self.same_m
+    }
+
+    /// Whether the insertion along `line` crossed the chord between its ends before its
+    /// contact `p`: the chord and the contour bound the pocket the line entered, so the first
+    /// thing it meets beyond the chord is the contour.
+    pub fn crossed_chord(&self, area: &Area, line: &PassLine, p: Vec2) -> bool {
+        let d = area.b - area.a;
+        let below = -cross(d, p - area.a) / d.norm();
+        if below <= -self.chord_tol_m || self.same(p, area.a) || self.same(p, area.b) {
+            return false;
+        }
+        let (start, dir) = (line.on_lid, line.direction());
+        let den = cross(dir, d);
+        den.abs() > 1e-12 && {
+            // start + t·dir = a + u·d
+            let t = cross(area.a - start, d) / den;
+            let u = cross(area.a - start, dir) / den;
+            (0.0..1.0).contains(&u) && (p - start).dot(&dir) >= t - self.chord_tol_m
+        }
+    }
+
+    /// Whether `p` lies between the perpendiculars to the chord at its ends, and is not an end:
+    /// a contour bulging over its chord is met before the chord, but still between its ends.
+    pub fn between_ends(&self, area: &Area, p: Vec2) -> bool {
+        let d = area.b - area.a;
+        let len = d.norm();
+        let along = (p - area.a).dot(&d) / len;
+        along > 0.0 && along < len && !self.same(p, area.a) && !self.same(p, area.b)
+    }
+
+    /// Whether a tip contact found by `line` enters the area: a new point, met beyond the chord
+    /// (or, for Theorem 1's lines, between its ends).
+    pub fn accepts(&self, area: &Area, line: &PassLine, p: Vec2) -> bool {
+        self.clear_of_ends(area, p)
+            && (self.crossed_chord(area, line, p)
+                || (line.accept == Acceptance::BetweenEnds && self.between_ends(area, p)))
+    }
+
+    /// Whether a side contact met on `line` is a point of the area's contour.
+    pub fn accepts_side(&self, area: &Area, line: &PassLine, p: Vec2) -> bool {
+        self.clear_of_ends(area, p) && self.crossed_chord(area, line, p)
+    }
+
+    /// Whether a contact lies on the area's own contour (`Int(AB)`): strictly beyond its chord,
+    /// between the rays from the chord's ends, and not one of the ends themselves.
+    pub fn inside(&self, area: &Area, p: Vec2) -> bool {
+        let d = area.b - area.a;
+        let len = d.norm();
+        let along = (p - area.a).dot(&d) / len;
+        let below = -cross(d, p - area.a) / len;
+        below > self.inside_margin_m
+            && along > -self.eps
+            && along < len + self.eps
+            && !self.same(p, area.a)
+            && !self.same(p, area.b)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::v2;
+    use crate::planner::config::PassFamily;
+
+    const SCALE: Scale = Scale {
+        eps: 0.002,
+        same_m: 0.001,
+        chord_tol_m: 0.001,
+        inside_margin_m: 0.001,
+    };
+
+    /// A level chord from (-0.05, -0.02) to (0.05, -0.02), the solid below it.
+    fn area() -> Area {
+        Area::lid(v2(-0.05, -0.02), v2(0.05, -0.02))
+    }
+
+    fn down_at(x: f64, accept: Acceptance) -> PassLine {
+        PassLine {
+            family: PassFamily::LidDown,
+            on_lid: v2(x, 0.0),
+            aim: v2(x, -1.0),
+            accept,
+        }
+    }
+
+    #[test]
+    fn a_contact_beyond_the_chord_counts_and_one_short_of_it_does_not() {
+        let a = area();
+        let line = down_at(0.0, Acceptance::BeyondChord);
+        assert!(SCALE.accepts(&a, &line, v2(0.0, -0.05)));
+        assert!(!SCALE.accepts(&a, &line, v2(0.0, -0.01)));
+        // The same contact, found by a Theorem 1 line, is between the ends: it counts.
+        let t1 = down_at(0.0, Acceptance::BetweenEnds);
+        assert!(SCALE.accepts(&a, &t1, v2(0.0, -0.01)));
+    }
+
+    #[test]
+    fn a_line_that_misses_the_chord_or_an_end_point_never_counts() {
+        let a = area();
+        let outside = down_at(0.08, Acceptance::BetweenEnds);
+        assert!(!SCALE.accepts(&a, &outside, v2(0.08, -0.05)));
+        let at_end = down_at(0.05, Acceptance::BetweenEnds);
+        assert!(!SCALE.accepts(&a, &at_end, v2(0.0502, -0.02)));
+        assert!(!SCALE.clear_of_ends(&a, v2(-0.0502, -0.02)));
+    }
+
+    #[test]
+    fn inside_needs_the_margin_beyond_the_chord() {
+        let a = area();
+        assert!(SCALE.inside(&a, v2(0.0, -0.03)));
+        assert!(!SCALE.inside(&a, v2(0.0, -0.0205)));
+        assert!(!SCALE.inside(&a, v2(0.2, -0.03)));
+    }
+}

@@ -1,0 +1,341 @@
+//! The paper's tracing cases as values: a watch that reads a trace's sensor samples and says
+//! when to stop, the classification of how the trace ended into Cases 1, 2-1, 2-2, 2-3, 3 and 4,
+//! and the policy that follows each case.
+
+use super::super::area::{Area, Posture};
+use super::super::config::{Fallback, PlannerConfig};
+use super::super::exploration::Case;
+use super::accept::Scale;
+use crate::geometry::Vec2;
+use crate::probe::{Face, Sensors, TraceControl};
+
+/// Which tracing motion of a leg this is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Leg {
+    /// The first, from the local concave point.
+    First,
+    /// The retry with the probe tilted along the pulling direction, after a lift-off at once.
+    Tilted,
+    /// The `n`-th continuation after a Case 2-1 jump.
+    Continued(usize),
+    /// From an end of an area no pass reached, towards the other end.
+    FromEnd,
+}
+
+/// Why the watch stopped the trace (or that the motion ended by itself).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum TraceStop {
+    /// The motion ended by itself: blocked, or out of distance or time.
+    Ended,
+    /// The tip reached `P_fin`.
+    Reached,
+    /// The contact jumped to this posture (a far tip contact, or the probe's side).
+    Jumped(Posture),
+    /// No contact for too long: the probe left into free space.
+    Lost,
+    /// The motion would turn into pushing (`v·t > 0`).
+    Pushing,
+}
+
+/// What a trace sensed.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Traced {
+    /// The tip's contact points (ending at `P_fin` when it was reached).
+    pub line: Vec<Vec2>,
+    /// The last posture with the tip on the traced stretch.
+    pub last: Posture,
+    /// Why it stopped.
+    pub stop: TraceStop,
+}
+
+impl Traced {
+    /// The tip lifted off at once: nothing was traced.
+    pub fn lifted_at_once(&self) -> bool {
+        self.line.len() == 1
+    }
+}
+
+/// Reads a trace's samples, one at a time, and decides when to stop.
+#[derive(Debug, Clone)]
+pub(super) struct TraceWatch {
+    fin: Vec2,
+    v: Vec2,
+    reach_m: f64,
+    jump_m: f64,
+    spacing_m: f64,
+    lost_samples: usize,
+    missing: usize,
+    traced: Traced,
+}
+
+impl TraceWatch {
+    /// A watch for a trace from `start` along `v` towards `fin`.
+    pub fn new(start: Posture, v: Vec2, fin: Vec2, cfg: &PlannerConfig, eps: f64) -> TraceWatch {
+        TraceWatch {
+            fin,
+            v,
+            reach_m: cfg.trace.reach_eps * eps,
+            jump_m: cfg.trace.jump_eps * eps,
+            spacing_m: cfg.trace.point_spacing_eps * eps,
+            lost_samples: cfg.trace.lost_samples,
+            missing: 0,
+            traced: Traced {
+                line: vec![start.contact],
+                last: start,
+                stop: TraceStop::Ended,
+            },
+        }
+    }
+
+    /// One sensor sample.
+    pub fn sample(&mut self, s: &Sensors) -> TraceControl {
+        let stop = |w: &mut TraceWatch, why| {
+            w.traced.stop = why;
+            TraceControl::Stop
+        };
+        // Case 1: the tip has reached P_fin. (The probe's side passing by P_fin is not enough:
+        // the stretch between the tip and P_fin would be claimed untouched.)
+        let tip = s.tip().map(|t| s.point_at(t.s_m));
+        if tip.is_some_and(|t| (t - self.fin).norm() < self.reach_m) {
+            return stop(self, TraceStop::Reached);
+        }
+        if self.v.dot(&s.probe_dir) > 0.0 {
+            return stop(self, TraceStop::Pushing);
+        }
+        let side = s.contacts.iter().find(|c| c.face != Face::Tip);
+        let posture = |contact| Posture {
+            joint: s.joint_pos,
+            contact,
+        };
+        match (tip, side) {
+            (Some(tip), None) if (tip - self.traced.last.contact).norm() <= self.jump_m => {
+                self.missing = 0;
+                if (tip - *self.traced.line.last().unwrap()).norm() > self.spacing_m {
+                    self.traced.line.push(tip);
+                }
+                self.traced.last = posture(tip);
+                TraceControl::Continue
+            }
+            (Some(tip), None) => stop(self, TraceStop::Jumped(posture(tip))),
+            (_, Some(c)) => stop(self, TraceStop::Jumped(posture(s.point_at(c.s_m)))),
+            (None, None) => {
+                self.missing += 1;
+                // A brief loss is noise; a lasting one means the probe left into free space.
+                if self.missing > self.lost_samples {
+                    stop(self, TraceStop::Lost)
+                } else {
+                    TraceControl::Continue
+                }
+            }
+        }
+    }
+
+    /// What was traced; a reached `P_fin` ends the line.
+    pub fn finish(mut self) -> Traced {
+        if self.traced.stop == TraceStop::Reached {
+            self.traced.line.push(self.fin);
+        }
+        self.traced
+    }
+}
+
+/// The paper's case for how a trace in `area` ended.
+pub(super) fn classify(stop: TraceStop, area: &Area, scale: &Scale) -> Case {
+    match stop {
+        TraceStop::Reached => Case::Reached,
+        TraceStop::Jumped(p) if scale.inside(area, p.contact) => Case::JumpInside,
+        TraceStop::Jumped(_) => Case::JumpOutside,
+        TraceStop::Lost => Case::LeftFree,
+        TraceStop::Pushing => Case::Pushing,
+        TraceStop::Ended => Case::Stalled,
+    }
+}
+
+/// What follows a case.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum FollowUp {
+    /// Case 1: the stretch is known to `P_fin`; nothing is left.
+    Done,
+    /// Case 2-1: register `(P1st, P2nd)` and keep tracing from `P2nd`.
+    Continue,
+    /// Come back with the probe tilted along the pulling direction and trace again.
+    TiltedRetry,
+    /// Register `(here, P_fin)`: the rest of the way stays unknown.
+    RegisterRest,
+}
+
+/// The policy after a case: the paper's (register, continue), and the tilted retry of a first
+/// trace whose tip lifted off at once (the probe stood near the surface's normal, where no
+/// pulling direction keeps it down).
+pub(super) fn follow_up(case: Case, leg: Leg, traced: &Traced, cfg: &PlannerConfig) -> FollowUp {
+    match case {
+        Case::Reached => FollowUp::Done,
+        Case::JumpInside => FollowUp::Continue,
+        Case::LeftFree
+            if leg == Leg::First && traced.lifted_at_once() && cfg.uses(Fallback::TiltedRetry) =>
+        {
+            FollowUp::TiltedRetry
+        }
+        Case::JumpOutside | Case::LeftFree | Case::Pushing | Case::Stalled => {
+            FollowUp::RegisterRest
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::v2;
+    use crate::probe::TactileContact;
+
+    const EPS: f64 = 0.002;
+
+    fn scale() -> Scale {
+        Scale {
+            eps: EPS,
+            same_m: 0.5 * EPS,
+            chord_tol_m: 0.5 * EPS,
+            inside_margin_m: 0.5 * EPS,
+        }
+    }
+
+    /// A probe pointing straight down from `joint`, with contacts `(s, face)`.
+    fn sample(joint: Vec2, contacts: &[(f64, Face)]) -> Sensors {
+        Sensors {
+            joint_pos: joint,
+            probe_dir: v2(0.0, -1.0),
+            contacts: contacts
+                .iter()
+                .map(|&(s_m, face)| TactileContact {
+                    s_m,
+                    face,
+                    normal_force_n: 1.0,
+                })
+                .collect(),
+            ..Sensors::default()
+        }
+    }
+
+    /// The area under a level chord at y = -0.1 from x = -0.05 to 0.05 (solid below).
+    fn area() -> Area {
+        Area::lid(v2(-0.05, -0.1), v2(0.05, -0.1))
+    }
+
+    /// Trace leftwards, pulling (joint moving up-left), from the floor at x = 0, y = -0.12.
+    fn watch() -> TraceWatch {
+        let start = Posture {
+            joint: v2(0.0, 0.0),
+            contact: v2(0.0, -0.12),
+        };
+        let v = v2(-1.0, 1.0).normalize();
+        TraceWatch::new(start, v, v2(-0.05, -0.1), &PlannerConfig::default(), EPS)
+    }
+
+    /// Run a watch over samples; return what it traced and how many samples it read.
+    fn run(mut w: TraceWatch, samples: &[Sensors]) -> (Traced, usize) {
+        let mut n = 0;
+        for s in samples {
+            n += 1;
+            if w.sample(s) == TraceControl::Stop {
+                break;
+            }
+        }
+        (w.finish(), n)
+    }
+
+    fn tip_at(x: f64, y: f64) -> Sensors {
+        sample(v2(x, 0.0), &[(-y, Face::Tip)])
+    }
+
+    #[test]
+    fn case_1_reaching_p_fin() {
+        let samples: Vec<Sensors> = (0..=50)
+            .map(|i| tip_at(-0.001 * i as f64, -0.12 + 0.0004 * i as f64))
+            .collect();
+        let (t, _) = run(watch(), &samples);
+        assert_eq!(t.stop, TraceStop::Reached);
+        assert_eq!(*t.line.last().unwrap(), v2(-0.05, -0.1));
+        assert_eq!(classify(t.stop, &area(), &scale()), Case::Reached);
+        assert_eq!(
+            follow_up(Case::Reached, Leg::First, &t, &PlannerConfig::default()),
+            FollowUp::Done
+        );
+    }
+
+    #[test]
+    fn case_2_1_and_2_2_jumps_inside_and_outside() {
+        // Steady along the floor, then the tip is far away beyond the chord (inside) ...
+        let mut s: Vec<Sensors> = (0..5).map(|i| tip_at(-0.001 * i as f64, -0.12)).collect();
+        s.push(tip_at(-0.03, -0.13));
+        let (t, n) = run(watch(), &s);
+        assert_eq!(n, 6);
+        assert!(matches!(t.stop, TraceStop::Jumped(_)));
+        assert_eq!(classify(t.stop, &area(), &scale()), Case::JumpInside);
+        assert_eq!(
+            follow_up(Case::JumpInside, Leg::First, &t, &PlannerConfig::default()),
+            FollowUp::Continue
+        );
+        // ... or the probe's side touches above the chord (outside the area).
+        let mut s: Vec<Sensors> = (0..5).map(|i| tip_at(-0.001 * i as f64, -0.12)).collect();
+        s.push(sample(v2(-0.005, 0.0), &[(0.05, Face::Left)]));
+        let (t, _) = run(watch(), &s);
+        assert_eq!(classify(t.stop, &area(), &scale()), Case::JumpOutside);
+    }
+
+    #[test]
+    fn case_2_3_a_lasting_loss_but_not_a_brief_one() {
+        let lost = sample(v2(0.0, 0.0), &[]);
+        // A few samples without contact are noise.
+        let mut s = vec![tip_at(0.0, -0.12)];
+        s.extend(std::iter::repeat_n(lost.clone(), 10));
+        s.push(tip_at(-0.001, -0.12));
+        let (t, n) = run(watch(), &s);
+        assert_eq!((t.stop, n), (TraceStop::Ended, 12));
+        // More than `lost_samples` in a row: left into free space.
+        let s: Vec<Sensors> = std::iter::repeat_n(lost, 30).collect();
+        let (t, n) = run(watch(), &s);
+        assert_eq!((t.stop, n), (TraceStop::Lost, 21));
+        assert_eq!(classify(t.stop, &area(), &scale()), Case::LeftFree);
+        assert!(t.lifted_at_once());
+        let cfg = PlannerConfig::default();
+        assert_eq!(
+            follow_up(Case::LeftFree, Leg::First, &t, &cfg),
+            FollowUp::TiltedRetry
+        );
+        assert_eq!(
+            follow_up(Case::LeftFree, Leg::Tilted, &t, &cfg),
+            FollowUp::RegisterRest
+        );
+        let mut off = cfg.clone();
+        off.fallbacks.retain(|&f| f != Fallback::TiltedRetry);
+        assert_eq!(
+            follow_up(Case::LeftFree, Leg::First, &t, &off),
+            FollowUp::RegisterRest
+        );
+    }
+
+    #[test]
+    fn case_3_the_motion_turning_into_pushing() {
+        // The probe now points along the motion (v·t > 0).
+        let mut s = tip_at(0.0, -0.12);
+        s.probe_dir = v2(-1.0, 0.2).normalize();
+        let (t, n) = run(watch(), &[s]);
+        assert_eq!((t.stop, n), (TraceStop::Pushing, 1));
+        assert_eq!(classify(t.stop, &area(), &scale()), Case::Pushing);
+    }
+
+    #[test]
+    fn case_4_a_motion_that_ended_by_itself() {
+        let s: Vec<Sensors> = (0..5).map(|i| tip_at(-0.001 * i as f64, -0.12)).collect();
+        let (t, _) = run(watch(), &s);
+        assert_eq!(t.stop, TraceStop::Ended);
+        assert_eq!(t.last.contact, v2(-0.004, -0.12));
+        // Points are kept a quarter eps apart: five samples 1 mm apart are five points.
+        assert_eq!(t.line.len(), 5);
+        assert_eq!(classify(t.stop, &area(), &scale()), Case::Stalled);
+        assert_eq!(
+            follow_up(Case::Stalled, Leg::First, &t, &PlannerConfig::default()),
+            FollowUp::RegisterRest
+        );
+    }
+}

@@ -1,0 +1,75 @@
+//! The probe as the loop drives it: every primitive is counted here, in one place (what the
+//! primitive budget and the counters read), and the posture after each motion is kept.
+
+use super::super::exploration::PlannerCounters;
+use crate::geometry::Vec2;
+use crate::probe::{
+    ArmGeometry, MotionOutcome, Probe, RotationFreedom, Sensors, TraceCommand, TraceControl, Turn,
+};
+
+/// A [`Probe`] that counts what passes through it.
+pub(super) struct Counted<'a> {
+    inner: &'a mut dyn Probe,
+    /// Insertions, swings, traces and every primitive (rotation-freedom probes included).
+    pub counts: PlannerCounters,
+    /// `(end joint, tip)` after each motion (rotation-freedom probes leave the posture alone).
+    pub postures: Vec<(Vec2, Vec2)>,
+}
+
+impl<'a> Counted<'a> {
+    pub fn new(inner: &'a mut dyn Probe) -> Counted<'a> {
+        Counted {
+            inner,
+            counts: PlannerCounters::default(),
+            postures: Vec::new(),
+        }
+    }
+
+    fn moved(&mut self, out: MotionOutcome) -> MotionOutcome {
+        self.counts.primitives += 1;
+        let s = self.inner.sensors();
+        let tip = s.joint_pos + s.probe_dir * self.inner.arm().probe_m;
+        self.postures.push((s.joint_pos, tip));
+        out
+    }
+}
+
+impl Probe for Counted<'_> {
+    fn arm(&self) -> &ArmGeometry {
+        self.inner.arm()
+    }
+    fn sensors(&self) -> &Sensors {
+        self.inner.sensors()
+    }
+    fn insert(&mut self, max_distance_m: f64) -> MotionOutcome {
+        self.counts.insertions += 1;
+        let out = self.inner.insert(max_distance_m);
+        self.moved(out)
+    }
+    fn swing(&mut self, turn: Turn, max_angle_rad: f64) -> MotionOutcome {
+        self.counts.swings += 1;
+        let out = self.inner.swing(turn, max_angle_rad);
+        self.moved(out)
+    }
+    fn rotate_by(&mut self, angle_rad: f64) -> MotionOutcome {
+        let out = self.inner.rotate_by(angle_rad);
+        self.moved(out)
+    }
+    fn rotation_freedom(&mut self) -> RotationFreedom {
+        self.counts.primitives += 1;
+        self.inner.rotation_freedom()
+    }
+    fn trace(
+        &mut self,
+        cmd: TraceCommand,
+        stop: &mut dyn FnMut(&Sensors) -> TraceControl,
+    ) -> MotionOutcome {
+        self.counts.traces += 1;
+        let out = self.inner.trace(cmd, stop);
+        self.moved(out)
+    }
+    fn move_free(&mut self, retract_m: f64, joint: Vec2, angle_rad: f64) -> MotionOutcome {
+        let out = self.inner.move_free(retract_m, joint, angle_rad);
+        self.moved(out)
+    }
+}

@@ -1,0 +1,142 @@
+//! The entry search: insert along the candidate lines of the pass families, in order, until one
+//! finds a new point of the area. Each pass returns an outcome value; nothing is left behind in
+//! the loop's state.
+
+use super::super::area::Posture;
+use super::super::config::{Fallback, PassFamily};
+use super::Run;
+use super::motion::lid_up;
+use super::passes::{LineContext, PassLine, candidate_lines};
+use crate::geometry::{Segment, angle_of};
+use crate::probe::Probe as _;
+use crate::probe::{Face, MotionEnd};
+
+/// What one pass found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum PassOutcome {
+    /// Only the tip touched, and the touch held.
+    Tip(Posture),
+    /// The tip touched but the touch did not hold (it slipped off an edge or a grazed face): the
+    /// point is the tip's end, as far as known.
+    Grazed(Posture),
+    /// The probe's side touched (the pass ended on it, or the line could not be flown).
+    Side(Posture),
+    /// Nothing was touched.
+    Miss,
+}
+
+/// What the entry search found.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(super) struct EntryResult {
+    /// The first accepted tip contact, the family of its line, and whether a re-insertion
+    /// found it.
+    pub first: Option<(Posture, PassFamily, bool)>,
+    /// The first accepted touch that did not hold.
+    pub grazed: Option<Posture>,
+    /// The first accepted side contact.
+    pub side: Option<Posture>,
+}
+
+impl Run<'_> {
+    /// Try the lines of the configured families in order; stop at the first accepted contact
+    /// or when a budget runs out.
+    pub(super) fn enter(&mut self, ctx: &LineContext) -> EntryResult {
+        let area = ctx.area;
+        let mut found = EntryResult::default();
+        for line in candidate_lines(&self.cfg.passes, ctx) {
+            let (outcome, reinserted) = self.pass(ctx.lid, &line);
+            match outcome {
+                PassOutcome::Tip(p) if self.scale.accepts(area, &line, p.contact) => {
+                    found.first = Some((p, line.family, reinserted));
+                    break;
+                }
+                PassOutcome::Tip(_) | PassOutcome::Miss => {}
+                PassOutcome::Grazed(p) => {
+                    if found.grazed.is_none() && self.scale.accepts(area, &line, p.contact) {
+                        found.grazed = Some(p);
+                    }
+                }
+                PassOutcome::Side(p) => {
+                    if found.side.is_none() && self.scale.accepts_side(area, &line, p.contact) {
+                        found.side = Some(p);
+                    }
+                }
+            }
+            if self.over_budget() {
+                break;
+            }
+        }
+        found
+    }
+
+    /// One pass: move above the lid on the line and insert (again, if the touch did not last
+    /// and `reinsert` is on). Also whether a re-insertion was made.
+    fn pass(&mut self, lid: Segment, line: &PassLine) -> (PassOutcome, bool) {
+        let l = self.probe_m();
+        let dir = line.direction();
+        let dive = -dir.dot(&lid_up(lid));
+        let reach = self.cfg.motion.insert_reach_probes * l;
+        if dive < self.cfg.lines.min_dive {
+            // A line that barely crosses the lid would lay the probe along the shoulders.
+            return (self.side_or_miss(), false);
+        }
+        // Start with the tip `approach_clearance_m` above the lid's line.
+        let joint = line.on_lid - dir * (l + self.cfg.approach_clearance_m / dive);
+        if !self.go_to(lid, joint, angle_of(dir)) {
+            return (self.side_or_miss(), false);
+        }
+        let mut ins = self.probe.insert(reach);
+        let reinserts = if self.cfg.uses(Fallback::Reinsert) {
+            self.cfg.motion.reinserts
+        } else {
+            0
+        };
+        let mut reinserted = false;
+        // A touch that did not last (the tip grazed an edge and slipped off): go on inserting.
+        for _ in 0..reinserts {
+            if ins.end != MotionEnd::Contact || self.probe.sensors().in_contact() {
+                break;
+            }
+            ins = self.probe.insert(reach);
+            reinserted = true;
+        }
+        if ins.end != MotionEnd::Contact {
+            return (self.side_or_miss(), reinserted);
+        }
+        let s = self.probe.sensors();
+        if !s.in_contact() {
+            return (
+                PassOutcome::Grazed(Posture {
+                    joint: s.joint_pos,
+                    contact: s.joint_pos + s.probe_dir * l,
+                }),
+                reinserted,
+            );
+        }
+        match super::tip_point(s) {
+            Some(tip) if s.contacts.iter().all(|c| c.face == Face::Tip) => (
+                PassOutcome::Tip(Posture {
+                    joint: s.joint_pos,
+                    contact: tip,
+                }),
+                reinserted,
+            ),
+            _ => (self.side_or_miss(), reinserted),
+        }
+    }
+
+    /// The side contact nearest the tip, as the probe stands, if any.
+    fn side_or_miss(&self) -> PassOutcome {
+        let s = self.probe.sensors();
+        s.contacts
+            .iter()
+            .filter(|c| c.face != Face::Tip)
+            .max_by(|a, b| a.s_m.total_cmp(&b.s_m))
+            .map_or(PassOutcome::Miss, |c| {
+                PassOutcome::Side(Posture {
+                    joint: s.joint_pos,
+                    contact: s.point_at(c.s_m),
+                })
+            })
+    }
+}

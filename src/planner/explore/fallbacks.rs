@@ -1,0 +1,106 @@
+//! The fallbacks tried, in the configured order, when no pass line entered an area, before the
+//! area is called non-reachable (`W3`). Each says why it exists; each is switched by name in
+//! `PlannerConfig::fallbacks` and counted in `found_by`.
+
+use super::super::area::{Area, Destination, Posture, v_side};
+use super::super::config::Fallback;
+use super::super::tracing::pulling_directions;
+use super::Run;
+use super::cases::Leg;
+use super::entry::EntryResult;
+use super::motion::{Line, Touch};
+use crate::geometry::{Segment, turned};
+
+/// What a fallback made of an unentered area.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum Rescue {
+    /// A point to enter the area from, as a pass would have given.
+    Entered(Posture),
+    /// The area was dealt with (split or traced into).
+    Done,
+    /// Nothing: the next fallback, or the `W3` verdict.
+    Nothing,
+}
+
+impl Run<'_> {
+    /// Run the fallback `f` on an area the passes did not enter.
+    pub(super) fn rescue(
+        &mut self,
+        f: Fallback,
+        area: &Area,
+        lid: Segment,
+        entry: &EntryResult,
+        stack: &mut Vec<Area>,
+    ) -> Rescue {
+        match f {
+            // Reinsert and the tilted retry act inside the motions they rescue.
+            Fallback::Reinsert | Fallback::TiltedRetry => Rescue::Nothing,
+            Fallback::GrazedTouch => {
+                // A lid's own area has no postures to trace from. On a face every line meets at
+                // a grazing angle, a pass touches but cannot hold: the tracing torque can hold
+                // what the insertion could not. Only when nothing else touched.
+                let lid_area = area.posture_a.is_none() && area.posture_b.is_none();
+                match entry.grazed {
+                    Some(p) if lid_area && entry.side.is_none() => Rescue::Entered(p),
+                    _ => Rescue::Nothing,
+                }
+            }
+            Fallback::SideSplit => {
+                // No tip reached the area, but the probe's side touched its contour: that point
+                // is known (W1) and splits the area in two smaller ones.
+                let Some(p) = entry.side else {
+                    return Rescue::Nothing;
+                };
+                self.out.counters.side_splits += 1;
+                self.split(area, p, stack);
+                Rescue::Done
+            }
+            Fallback::EndTraces => {
+                if self.trace_from_ends(area, lid, stack) {
+                    Rescue::Done
+                } else {
+                    Rescue::Nothing
+                }
+            }
+        }
+    }
+
+    /// Trace from each end that a posture found towards the other, starting from that posture
+    /// again. A stretch that no pass line reaches can still be followed from where the contour
+    /// is known (a wall met only at grazing angles, which an insertion cannot hold but the
+    /// pulling torque can). Whether it gained anything.
+    fn trace_from_ends(&mut self, area: &Area, lid: Segment, stack: &mut Vec<Area>) -> bool {
+        for (posture, dest) in [
+            (area.posture_a, Destination::B),
+            (area.posture_b, Destination::A),
+        ] {
+            let Some(p) = posture else { continue };
+            let t0 = (p.contact - p.joint).normalize();
+            let l = self.probe_m();
+            // The posture's own line first, then that line turned about the contact so the
+            // joint moves to the free side (a line that grazed a corner on its way in clears it).
+            let side = {
+                let v = |a: f64| v_side(area.a, area.b, p.contact - turned(t0, a) * l);
+                if v(0.01) >= v(-0.01) { 1.0 } else { -1.0 }
+            };
+            for turn in self.cfg.trace.end_trace_turns_rad.clone() {
+                if self.over_budget() {
+                    return false;
+                }
+                let t = turned(t0, side * turn);
+                let line = if turn == 0.0 { Line::Own } else { Line::Turned };
+                let Some(start) = self.reapproach(lid, p, t, line, Touch::MayGraze) else {
+                    continue;
+                };
+                let (to_b, to_a) = pulling_directions(t, self.cfg.lean_rad);
+                let choice = if dest == Destination::B { to_b } else { to_a };
+                self.out.counters.end_traces += 1;
+                if self.trace_leg(area, lid, start, choice, stack, Leg::FromEnd) {
+                    return true;
+                }
+                break;
+            }
+        }
+        false
+    }
+}

@@ -1,0 +1,249 @@
+//! The exploration loop, as the paper's phases: for each unknown area (widest first), the `W2`
+//! test and the known closure, the entry search (Theorem 1's pass, then the configured pass
+//! families), the fallbacks before a `W3` verdict, the infinite-loop escape, the bisection
+//! search, and tracing with registration of what is left. Every run ends: budgets stop it as
+//! incomplete.
+//!
+//! Each part is one file: [`passes`] (the pass-line families, pure), `entry` (running them),
+//! `accept` (which contacts count), `bisection`, `cases` (the tracing cases as values),
+//! `trace` (tracing legs), `fallbacks`, `motion` (free motion) and `counted` (the probe
+//! wrapper that counts every primitive).
+
+mod accept;
+mod bisection;
+mod cases;
+mod counted;
+mod entry;
+mod fallbacks;
+mod motion;
+pub mod passes;
+mod trace;
+
+use super::area::{Area, Posture};
+use super::config::{AreaOrder, Fallback, PlannerConfig};
+use super::exploration::{Exploration, FoundBy, Status};
+use super::known;
+use super::regions::{GRegion, InitialPass, g_region, initial_pass};
+use crate::geometry::{Segment, Vec2};
+use crate::probe::{Probe, Sensors};
+use accept::Scale;
+use counted::Counted;
+use fallbacks::Rescue;
+use passes::{Entry, LineContext};
+
+/// The state of one exploration.
+pub(super) struct Run<'a> {
+    probe: Counted<'a>,
+    cfg: PlannerConfig,
+    scale: Scale,
+    out: Exploration,
+    /// Areas seen so far, by their ends, with how often each came back.
+    seen: Vec<(Vec2, Vec2, usize)>,
+}
+
+/// Explore every lid `(A0, B0)` with `probe`; `eps` is the world's smoothness scale.
+pub fn explore(
+    probe: &mut dyn Probe,
+    lids: &[(Vec2, Vec2)],
+    eps: f64,
+    cfg: &PlannerConfig,
+) -> Exploration {
+    let mut out = Exploration::empty();
+    out.found_by = FoundBy::zero(&cfg.passes, &cfg.fallbacks);
+    let mut run = Run {
+        probe: Counted::new(probe),
+        cfg: cfg.clone(),
+        scale: Scale {
+            eps,
+            same_m: cfg.same_point_eps_frac * eps,
+            chord_tol_m: cfg.motion.chord_tol_eps * eps,
+            inside_margin_m: cfg.trace.inside_margin_eps * eps,
+        },
+        out,
+        seen: Vec::new(),
+    };
+    for &(a0, b0) in lids {
+        let lid = Segment::new(a0, b0);
+        let mut stack = vec![Area::lid(a0, b0)];
+        let mut processed = 0;
+        while let Some(area) = run.next_area(&mut stack) {
+            if run.over_budget() || processed >= run.cfg.max_areas {
+                stack.push(area);
+                run.out.unknown.append(&mut stack);
+                run.out.status = Status::Incomplete;
+                break;
+            }
+            processed += 1;
+            run.area(area, lid, &mut stack);
+        }
+    }
+    let mut out = run.out;
+    let c = run.probe.counts;
+    out.counters.insertions = c.insertions;
+    out.counters.swings = c.swings;
+    out.counters.traces = c.traces;
+    out.counters.primitives = c.primitives;
+    out.postures = std::mem::take(&mut run.probe.postures);
+    out
+}
+
+/// The tip's contact point, if the tip touches.
+fn tip_point(s: &Sensors) -> Option<Vec2> {
+    s.tip().map(|t| s.point_at(t.s_m))
+}
+
+/// Remove and return the widest area (by chord), the latest registered among equals.
+fn pop_widest(stack: &mut Vec<Area>) -> Option<Area> {
+    let i = (0..stack.len()).rev().max_by(|&i, &j| {
+        stack[i]
+            .width()
+            .partial_cmp(&stack[j].width())
+            .unwrap_or(std::cmp::Ordering::Equal)
+            .then(i.cmp(&j))
+    })?;
+    Some(stack.remove(i))
+}
+
+impl Run<'_> {
+    fn probe_m(&self) -> f64 {
+        self.probe.arm().probe_m
+    }
+
+    fn over_budget(&self) -> bool {
+        self.probe.counts.primitives as usize >= self.cfg.max_primitives
+            || self.probe.sensors().time_s >= self.cfg.max_sim_time_s
+    }
+
+    fn next_area(&self, stack: &mut Vec<Area>) -> Option<Area> {
+        match self.cfg.area_order {
+            AreaOrder::Widest => pop_widest(stack),
+            AreaOrder::Latest => stack.pop(),
+        }
+    }
+
+    /// How often an area with these ends has come up before.
+    fn repeats(&mut self, area: &Area) -> usize {
+        let tol = self.scale.same_m;
+        for e in &mut self.seen {
+            if (e.0 - area.a).norm() < tol && (e.1 - area.b).norm() < tol {
+                e.2 += 1;
+                return e.2;
+            }
+        }
+        self.seen.push((area.a, area.b, 0));
+        0
+    }
+
+    fn push_area(&mut self, area: Area, stack: &mut Vec<Area>) {
+        // The registration rule orders the ends along the contour, which is what keeps the
+        // orientation. The joints are not re-tested against `V` here: a joint near the chord's
+        // line (a probe lying along a wall) gives that test no reliable sign.
+        self.out.counters.areas_registered += 1;
+        self.out.registered.push(area);
+        stack.push(area);
+    }
+
+    fn w3(&mut self, area: &Area) {
+        self.out.w3.push([area.a, area.b]);
+        self.out.counters.w3_verdicts += 1;
+    }
+
+    /// Split `area` at `p` (a new known point) and queue both halves.
+    fn split(&mut self, area: &Area, p: Posture, stack: &mut Vec<Area>) {
+        self.out.w1.push(vec![p.contact]);
+        let (l, r) = area.split(p);
+        self.push_area(r, stack);
+        self.push_area(l, stack);
+    }
+
+    /// One unknown area, from its closure tests to tracing.
+    fn area(&mut self, area: Area, lid: Segment, stack: &mut Vec<Area>) {
+        if area.closes_below(self.scale.eps) {
+            self.out.w2.push([area.a, area.b]);
+            self.out.counters.w2_closures += 1;
+            return;
+        }
+        if known::joins(
+            &area,
+            &self.out.w1,
+            &self.out.w2,
+            self.scale.eps,
+            self.scale.same_m,
+        ) {
+            // Already traced end to end: nothing of it is unknown.
+            self.out.counters.known_closures += 1;
+            return;
+        }
+        let repeat = self.repeats(&area);
+        let Some(entry) = theorem1_entry(&area, lid) else {
+            // Area(G) = 0: no other way in (paper 4.2.1).
+            self.w3(&area);
+            return;
+        };
+        let cfg = self.cfg.lines.clone();
+        let ctx = LineContext {
+            area: &area,
+            lid,
+            eps: self.scale.eps,
+            entry,
+            cfg: &cfg,
+        };
+        let found = self.enter(&ctx);
+        let first = match found.first {
+            Some((p, family, reinserted)) => {
+                self.out.found_by.pass(family);
+                if reinserted {
+                    self.out.found_by.fallback(Fallback::Reinsert);
+                }
+                p
+            }
+            None => {
+                let mut entered = None;
+                for f in self.cfg.fallbacks.clone() {
+                    match self.rescue(f, &area, lid, &found, stack) {
+                        Rescue::Nothing => continue,
+                        Rescue::Done => {
+                            self.out.found_by.fallback(f);
+                            return;
+                        }
+                        Rescue::Entered(p) => {
+                            self.out.found_by.fallback(f);
+                            entered = Some(p);
+                            break;
+                        }
+                    }
+                }
+                let Some(p) = entered else {
+                    self.w3(&area);
+                    return;
+                };
+                p
+            }
+        };
+        if repeat >= self.cfg.repeat_limit {
+            // Infinite-loop escape: split at the new contact and go on with the halves.
+            self.out.counters.escapes += 1;
+            self.split(&area, first, stack);
+            return;
+        }
+        let (d_posture, state) = self.bisection(&area, first);
+        self.trace_from(&area, lid, d_posture, state, stack);
+    }
+}
+
+/// Theorem 1's line into `area`, or its stand-in when the lid misses `G ∩ V` (the postures
+/// leave it barely above the lid: aim at `AB`'s middle from the lid point nearest to it, and
+/// let the passes decide); `None` when `Area(G) = 0`.
+fn theorem1_entry(area: &Area, lid: Segment) -> Option<Entry> {
+    match (initial_pass(area, lid), g_region(area)) {
+        (Some(p), _) => Some(Entry::Theorem1(p)),
+        (None, GRegion::Segment) => None,
+        (None, _) => {
+            let mid = (area.a + area.b) * 0.5;
+            Some(Entry::GvMiss(InitialPass {
+                on_lid: lid.closest_point(mid),
+                aim: mid,
+            }))
+        }
+    }
+}

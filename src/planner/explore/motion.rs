@@ -1,0 +1,155 @@
+//! Free motion: getting clear of the surface, crossing `F` above the lid, and re-approaching a
+//! known point (the ways between the sensing motions, which sense nothing and push nothing).
+
+use super::super::area::{Area, Destination, Posture};
+use super::Run;
+use crate::geometry::{Segment, Vec2, angle_of, unit};
+use crate::probe::MotionEnd;
+use crate::probe::Probe as _;
+
+/// Which line a re-approach comes in on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Line {
+    /// The line of the posture that found the point: it leads back out of the pit.
+    Own,
+    /// Another line through the point: it may meet the surface anywhere below the lid.
+    Turned,
+}
+
+/// What a re-approach accepts as being back on the point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Touch {
+    /// A tip contact that holds.
+    MustHold,
+    /// Also a touch that did not hold (a face met at a grazing angle).
+    MayGraze,
+}
+
+/// The lid's outward normal (towards `F`).
+pub(super) fn lid_up(lid: Segment) -> Vec2 {
+    let d = (lid.b - lid.a).normalize();
+    Vec2::new(-d.y, d.x)
+}
+
+impl Run<'_> {
+    /// The posture that found the area's end towards `dest`; an initial lid's ends have none, so
+    /// a posture straight above the end (in `F`) stands in for it.
+    pub(super) fn end_posture(&self, area: &Area, dest: Destination) -> Posture {
+        let (end, p) = match dest {
+            Destination::A => (area.a, area.posture_a),
+            Destination::B => (area.b, area.posture_b),
+        };
+        p.unwrap_or_else(|| {
+            let d = (area.b - area.a).normalize();
+            let up = Vec2::new(-d.y, d.x);
+            Posture {
+                joint: end + up * self.probe_m(),
+                contact: end,
+            }
+        })
+    }
+
+    /// Move through `F` to put the end joint at `joint` with the probe at `angle`, the probe wholly
+    /// above the lid's line at both ends: back out along the probe until the tip clears the lid
+    /// line, rise until no turn can bring the tip below it, cross, turn, and come down. Everything
+    /// strictly above the lid's line is in `F` (the lid is an edge of the convex hull). Whether
+    /// every motion got where it was sent.
+    pub(super) fn go_to(&mut self, lid: Segment, joint: Vec2, angle: f64) -> bool {
+        let l = self.probe_m();
+        let clear = self.cfg.approach_clearance_m;
+        let up = lid_up(lid);
+        let height = |p: Vec2| (p - lid.a).dot(&up);
+        let mut ok = true;
+        // The get-clear ladder: retract along the probe until the tip is above the lid's line,
+        // then rise along the lid's normal. A probe left lying almost flat after a trace may have
+        // no room behind it, or its tip on a wall a rise drags it along: then rise without
+        // retracting, or back off by the clearance first, whichever is free.
+        for attempt in 0..self.cfg.motion.get_clear_tries {
+            let s = self.probe.sensors().clone();
+            let tip = s.joint_pos + s.probe_dir * l;
+            if height(tip) >= clear && height(s.joint_pos) >= l + clear {
+                break;
+            }
+            let retract = match attempt {
+                0 if s.probe_dir.dot(&up) < -1e-3 => {
+                    ((clear - height(tip)) / -s.probe_dir.dot(&up)).max(0.0)
+                }
+                0 | 1 => 0.0,
+                _ => clear,
+            };
+            let after = s.joint_pos - s.probe_dir * retract;
+            let high = after + up * (l + clear - height(after)).max(0.0);
+            let end = self.probe.move_free(retract, high, s.probe_angle()).end;
+            ok = end == MotionEnd::Limit;
+            if ok {
+                break;
+            }
+        }
+        // A posture below the lid's line is entered along its own axis, from the point of that
+        // axis where the tip is `clear` above the lid's line: the line a sensed posture lay on
+        // leads back out of the pit, where a drop along the lid's normal may meet a slanted wall.
+        let t = unit(angle);
+        let sink = t.dot(&up);
+        let entry = if height(joint + t * l) < clear && sink < -1e-3 {
+            joint - t * ((height(joint + t * l) - clear) / sink)
+        } else {
+            joint
+        };
+        let now = self.probe.sensors().joint_pos;
+        let cruise = (l + clear).max(height(now));
+        let over = entry + up * (cruise - height(entry)).max(0.0);
+        ok &= self.probe.move_free(0.0, over, angle).end == MotionEnd::Limit;
+        if (entry - joint).norm() > 1e-9 {
+            ok &= self.probe.move_free(0.0, entry, angle).end == MotionEnd::Limit;
+        }
+        ok &= self.probe.move_free(0.0, joint, angle).end == MotionEnd::Limit;
+        ok
+    }
+
+    /// Put the tip back on the point of posture `d` with the probe along `t`: through `F` to
+    /// just behind it, then insert. `None` if the way is blocked or the tip lands elsewhere.
+    pub(super) fn reapproach(
+        &mut self,
+        lid: Segment,
+        d: Posture,
+        t: Vec2,
+        line: Line,
+        touch: Touch,
+    ) -> Option<Posture> {
+        let l = self.probe_m();
+        let clear = self.cfg.approach_clearance_m;
+        let m = &self.cfg.motion;
+        let tol = m.reapproach_tol_eps * self.scale.eps;
+        let up = lid_up(lid);
+        // Start `reapproach_back_m` behind the point on the probe's line. A line the probe has
+        // not lain on may meet the surface anywhere below the lid: start where the tip is
+        // `clear` above the lid's line and insert all the way.
+        let sink = -t.dot(&up);
+        let depth = (lid.a - d.contact).dot(&up);
+        let back = if line == Line::Turned && sink > 1e-3 {
+            m.reapproach_back_m.max((depth + clear) / sink)
+        } else {
+            m.reapproach_back_m
+        };
+        if !self.go_to(lid, d.contact - t * (l + back), angle_of(t)) {
+            return None;
+        }
+        let ins = self.probe.insert(back + tol);
+        let s = self.probe.sensors();
+        if touch == Touch::MayGraze && ins.end == MotionEnd::Contact && !s.in_contact() {
+            // The tip met the face at a grazing angle and slid off the preload: it is back at
+            // the point, and the tracing torque will press it there.
+            let tip = s.joint_pos + s.probe_dir * l;
+            return ((tip - d.contact).norm() < tol).then_some(Posture {
+                joint: s.joint_pos,
+                contact: d.contact,
+            });
+        }
+        let tip = super::tip_point(s)?;
+        let only_tip = s.contacts.iter().all(|c| c.face == crate::probe::Face::Tip);
+        ((tip - d.contact).norm() < tol && only_tip).then_some(Posture {
+            joint: s.joint_pos,
+            contact: tip,
+        })
+    }
+}

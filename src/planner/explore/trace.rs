@@ -1,0 +1,144 @@
+//! Phase 2, tracing by pulling (Theorem 4): the legs from the local concave point, each watched
+//! sample by sample, classified into the paper's cases and followed by the case's policy.
+
+use super::super::area::{Area, Destination, Posture};
+use super::super::config::Fallback;
+use super::super::exploration::Case;
+use super::super::tracing::{FinalState, TraceChoice, pulling_directions, tracing_plan};
+use super::Run;
+use super::cases::{FollowUp, Leg, TraceStop, TraceWatch, classify, follow_up};
+use super::motion::{Line, Touch};
+use crate::geometry::Segment;
+use crate::probe::Probe as _;
+use crate::probe::{Face, Sensors, TraceCommand};
+
+impl Run<'_> {
+    /// Trace from the local concave point `d` in the directions Theorem 4 allows for `state`;
+    /// register what is left on each side.
+    pub(super) fn trace_from(
+        &mut self,
+        area: &Area,
+        lid: Segment,
+        d: Posture,
+        state: FinalState,
+        stack: &mut Vec<Area>,
+    ) {
+        let t = (d.contact - d.joint).normalize();
+        let plan = tracing_plan(state, t, self.cfg.lean_rad);
+        let mut first_leg = true;
+        for choice in &plan {
+            let mut start = d;
+            if !first_leg {
+                // Back to the local concave point through F for the other direction.
+                match self.reapproach(lid, d, t, Line::Own, Touch::MustHold) {
+                    Some(p) => start = p,
+                    None => {
+                        let fin = self.end_posture(area, choice.dest);
+                        self.push_area(Area::register(choice.dest, d, fin), stack);
+                        continue;
+                    }
+                }
+            }
+            first_leg = false;
+            self.trace_leg(area, lid, start, *choice, stack, Leg::First);
+        }
+        if plan.len() == 1 {
+            // Theorem 4 traces one way only from this state: the other side stays unknown,
+            // an area between the local point and that end.
+            let other = match plan[0].dest {
+                Destination::A => Destination::B,
+                Destination::B => Destination::A,
+            };
+            let fin = self.end_posture(area, other);
+            self.push_area(Area::register(other, d, fin), stack);
+        }
+    }
+
+    /// One tracing motion from posture `d` along `choice`, then the policy of its case.
+    /// Whether it gained anything (a trace from an end that stayed on its end did not).
+    pub(super) fn trace_leg(
+        &mut self,
+        area: &Area,
+        lid: Segment,
+        d: Posture,
+        choice: TraceChoice,
+        stack: &mut Vec<Area>,
+        leg: Leg,
+    ) -> bool {
+        let TraceChoice {
+            v,
+            torque_sign,
+            dest,
+        } = choice;
+        let fin = match dest {
+            Destination::A => area.a,
+            Destination::B => area.b,
+        };
+        let mut watch = TraceWatch::new(d, v, fin, &self.cfg, self.scale.eps);
+        let max_d = self.cfg.trace.max_travel_factor * ((area.a - area.b).norm() + self.probe_m());
+        self.probe.trace(
+            TraceCommand {
+                direction: v,
+                torque_sign,
+                max_distance_m: max_d,
+            },
+            &mut |s: &Sensors| watch.sample(s),
+        );
+        let traced = watch.finish();
+        let fin_posture = self.end_posture(area, dest);
+        let case = classify(traced.stop, area, &self.scale);
+        if leg == Leg::FromEnd
+            && case != Case::Reached
+            && self.scale.same(traced.last.contact, d.contact)
+        {
+            // Nothing gained from the end: the caller goes on to its verdict.
+            return false;
+        }
+        if traced.line.len() >= 2 {
+            self.out.w1.push(traced.line.clone());
+        }
+        self.out.cases.add(case);
+        let last = traced.last;
+        match follow_up(case, leg, &traced, &self.cfg) {
+            FollowUp::Done => {}
+            FollowUp::Continue => {
+                let TraceStop::Jumped(second) = traced.stop else {
+                    unreachable!("Case 2-1 is a jump")
+                };
+                self.push_area(Area::register(dest, last, second), stack);
+                let s = self.probe.sensors();
+                let on_tip = s.tip().is_some() && s.contacts.iter().all(|c| c.face == Face::Tip);
+                let depth = match leg {
+                    Leg::First | Leg::Tilted | Leg::FromEnd => 0,
+                    Leg::Continued(n) => n,
+                };
+                if on_tip && depth < self.cfg.trace.max_continuations && !self.over_budget() {
+                    let next = Leg::Continued(depth + 1);
+                    self.trace_leg(area, lid, second, choice, stack, next);
+                } else {
+                    self.push_area(Area::register(dest, second, fin_posture), stack);
+                }
+            }
+            FollowUp::TiltedRetry => {
+                if !self.over_budget() {
+                    // Come back to the point with the probe tilted along the pulling direction
+                    // (the tip trailing) and try again.
+                    let t = -v;
+                    if let Some(p) = self.reapproach(lid, d, t, Line::Turned, Touch::MustHold) {
+                        let (to_b, to_a) = pulling_directions(t, self.cfg.lean_rad);
+                        let again = if dest == Destination::A { to_a } else { to_b };
+                        self.out.counters.tilted_retries += 1;
+                        self.out.found_by.fallback(Fallback::TiltedRetry);
+                        self.trace_leg(area, lid, p, again, stack, Leg::Tilted);
+                        return true;
+                    }
+                }
+                self.push_area(Area::register(dest, last, fin_posture), stack);
+            }
+            FollowUp::RegisterRest => {
+                self.push_area(Area::register(dest, last, fin_posture), stack);
+            }
+        }
+        true
+    }
+}
