@@ -59,14 +59,18 @@ fn undercut_worlds_hide_surface_and_mixed_often_does() {
         count: 200,
         threads: None,
     };
-    let mixed = survey(&cfg(Family::Mixed), &Config::default()).unwrap();
+    // Hidden surface is a property of the shape: survey with a probe long enough to reach
+    // whatever any straight probe can (the lid-sized default is shorter in deep pits).
+    let mut long = Config::default();
+    long.rig.probe.length_m = Some(2.0);
+    let mixed = survey(&cfg(Family::Mixed), &long).unwrap();
     assert!(mixed.hidden_fraction() >= 0.3, "{}", mixed.summary());
     let under = survey(
         &SurveyConfig {
             count: 60,
             ..cfg(Family::Undercut)
         },
-        &Config::default(),
+        &long,
     )
     .unwrap();
     assert!(under.hidden_fraction() >= 0.9, "{}", under.summary());
@@ -75,7 +79,7 @@ fn undercut_worlds_hide_surface_and_mixed_often_does() {
             count: 60,
             ..cfg(Family::Pits)
         },
-        &Config::default(),
+        &long,
     )
     .unwrap();
     assert_eq!(pits.hidden_fraction(), 0.0, "{}", pits.summary());

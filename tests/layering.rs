@@ -210,10 +210,11 @@ fn named_paths(module: &[String], code: &str, modules: &BTreeSet<Vec<String>>) -
         .filter(|w| w.contains("::"))
         .collect();
     let roots = ["crate::", "super::", "self::", "pullsense::", "rapier2d::"];
-    for w in words
+    // A word ending in `::` is the head of a grouped `use` tree, read above.
+    let inline = words
         .into_iter()
-        .filter(|w| roots.iter().any(|r| w.starts_with(r)))
-    {
+        .filter(|w| roots.iter().any(|r| w.starts_with(r)) && !w.ends_with("::"));
+    for w in inline {
         paths.push(
             w.split("::")
                 .filter(|s| !s.is_empty())

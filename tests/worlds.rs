@@ -56,11 +56,25 @@ fn there_are_enough_and_all_are_valid_and_tabletop_sized() {
 }
 
 #[test]
-fn auto_probe_length_keeps_the_joint_in_free_space() {
-    // The default probe reaches everything a very long probe reaches, on every world.
+fn the_probe_is_sized_from_the_lids_alone() {
+    // Half the widest lid, rounded up to whole cm, at least 0.15 m, plus 2 cm: the rule a user
+    // can follow for a world of their own. It needs no oracle, so it cannot be tuned to the
+    // hidden contour; what it costs in reach is measured against a 5 m probe.
+    let mut worst: f64 = 1.0;
     for f in common::world_files() {
         let w = common::load(&f);
-        let auto = oracle(&w).touchable_length_m();
+        let widest = w
+            .lids()
+            .iter()
+            .map(|&l| {
+                let (a, b) = w.lid_points(l);
+                (b - a).norm()
+            })
+            .fold(0.0, f64::max);
+        let want = ((0.5 * widest * 100.0 - 1e-9).ceil() / 100.0).max(0.15) + 0.02;
+        let got = ProbeConfig::default().length_for(&w);
+        assert!((got - want).abs() < 1e-12, "{}: {got} vs {want}", w.name());
+        let sized = oracle(&w).touchable_length_m();
         let long = touchability(
             &w,
             ProbeShape {
@@ -68,14 +82,14 @@ fn auto_probe_length_keeps_the_joint_in_free_space() {
                 radius_m: 0.001,
             },
             &OracleConfig::default(),
-        );
-        let long = long.touchable_length_m();
-        assert!(
-            auto >= long * 0.99,
-            "{}: auto {auto} vs long {long}",
-            w.name()
-        );
+        )
+        .touchable_length_m();
+        assert!(sized <= long + 1e-9, "{}", w.name());
+        worst = worst.min(sized / long);
     }
+    // Measured: undercut-pocket 0.855 (its ceiling needs a longer probe), fig18-complex 0.971,
+    // every other hand-made world 1.000.
+    assert!((0.85..0.9).contains(&worst), "{worst}");
 }
 
 #[test]

@@ -3,14 +3,13 @@
 //! Every command runs on [`Config::default`] (identical to the embedded `default.toml`, shown by
 //! `pullsense config`); `--config FILE` replaces any subset of it.
 
-mod probe;
 mod success;
 
-pub use probe::ProbeConfig;
+pub use crate::planner::{AreaOrder, Fallback, PassFamily, PlannerConfig};
+pub use crate::sim::ProbeConfig;
 pub use success::SuccessCriteria;
 
 use crate::oracle::OracleConfig;
-use crate::planner::PlannerConfig;
 use crate::sim::RigConfig;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;

@@ -1,6 +1,6 @@
 //! `RigConfig`: every physical and control parameter of the rig, with units.
 
-use crate::config::ProbeConfig;
+use super::ProbeConfig;
 use serde::{Deserialize, Serialize};
 
 /// A Cartesian impedance gain set for the end joint's position.

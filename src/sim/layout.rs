@@ -7,8 +7,9 @@ use crate::world::World;
 
 /// The automatic arm layout for a world and probe length `probe_m`:
 ///
-/// - the work box `R` spans the unknown contours and lids, widened by `L/2` on each side and
-///   raised by `1.5·L` above the highest lid end (where the end joint works, in `F`);
+/// - the work box `R` spans the lids' end points (the task's known input, never the hidden
+///   contour), widened by `L/2` on each side, from `L/2` below the lowest lid end to `1.5·L`
+///   above the highest (where the end joint works, in `F`);
 /// - the shoulder stands above the middle of `R`, at least 0.1 m above its top and high enough
 ///   that `R`'s nearest point is at least a third as far as its farthest corner (distance `D`);
 /// - both links have length `D / 1.8`, so the arm reaches every point of `R` at no more than 90%
@@ -21,14 +22,15 @@ pub fn arm_layout(world: &World, cfg: &RigConfig, probe_m: f64) -> ArmGeometry {
         v2(f64::NEG_INFINITY, f64::NEG_INFINITY),
     );
     for &lid in world.lids() {
-        for &p in world.lid_contour(lid).points() {
+        let (a, b) = world.lid_points(lid);
+        for p in [a, b] {
             lo = lo.inf(&p);
             hi = hi.sup(&p);
         }
     }
     let x0 = lo.x - 0.5 * probe_m;
     let x1 = hi.x + 0.5 * probe_m;
-    let y0 = lo.y;
+    let y0 = lo.y - 0.5 * probe_m;
     let y1 = hi.y + 1.5 * probe_m;
     let far_from = |base: Vec2| {
         [v2(x0, y0), v2(x1, y0), v2(x0, y1), v2(x1, y1)]

@@ -9,6 +9,7 @@ mod friction_lab;
 mod instruments;
 mod layout;
 mod primitives;
+mod probe_config;
 mod rig;
 mod scene;
 
@@ -19,5 +20,6 @@ pub use friction::StickSlipFriction;
 pub use friction_lab::{FrictionLab, LabDrive, LabSample};
 pub use instruments::Instruments;
 pub use layout::arm_layout;
+pub use probe_config::ProbeConfig;
 pub use rig::{Rig, RigContact, RigError};
 pub use scene::Scene;
