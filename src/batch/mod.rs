@@ -5,6 +5,7 @@
 //! resume). Runs are independent and each is deterministic, so the records do not depend on the
 //! thread count (wall time aside).
 
+mod ablation;
 mod job;
 mod runner;
 mod spec;
@@ -12,6 +13,7 @@ mod stats;
 mod summary;
 mod sweep;
 
+pub use ablation::{AblationRow, Variant, ablation_rows, same_result, variants};
 pub use job::{BatchJob, BatchRecord};
 pub use runner::run_batch;
 pub use spec::{RandomSpec, random_worlds};

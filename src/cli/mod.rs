@@ -3,6 +3,7 @@
 //! Exit codes: 0 success, 1 a command failed, 2 bad input (a malformed world or config, an
 //! impossible parameter). Errors print as one line on stderr.
 
+mod ablate_cmd;
 mod batch_cmd;
 mod io;
 mod overrides;
@@ -40,6 +41,8 @@ enum Command {
     Batch(batch_cmd::BatchArgs),
     /// Sweep friction × reference torque over worlds: CSV, plot, and the recommended tau0 band.
     Sweep(sweep_cmd::SweepArgs),
+    /// Leave each named planner rule out in turn and compare with the full planner.
+    Ablate(ablate_cmd::AblateArgs),
     /// Look at the physics rig on a world.
     #[command(subcommand)]
     Rig(rig_cmd::RigCommand),
@@ -81,6 +84,7 @@ fn run(cli: Cli) -> anyhow::Result<i32> {
         Command::Run(args) => run_cmd::run(args, &config),
         Command::Batch(args) => batch_cmd::run(args, &config),
         Command::Sweep(args) => sweep_cmd::run(args, &config),
+        Command::Ablate(args) => ablate_cmd::run(args, &config),
         Command::Config => {
             print!("{}", pullsense::config::DEFAULT_CONFIG_TOML);
             Ok(0)

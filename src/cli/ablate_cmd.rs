@@ -1,0 +1,138 @@
+//! `pullsense ablate`: the planner with each named rule left out in turn, on the same worlds as
+//! the full planner; a table of what each rule carries.
+
+use super::batch_cmd::{Execution, execute, report_failures};
+use super::io::write_text;
+use super::overrides::{FrictionArgs, PlanArgs, ResumeArgs};
+use super::world_spec;
+use anyhow::Context;
+use clap::Args;
+use pullsense::batch::{BatchJob, ablation_rows, variants};
+use pullsense::config::Config;
+use pullsense::eval::RunSettings;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+#[derive(Debug, Args)]
+pub struct AblateArgs {
+    /// Worlds: files, globs, directories, or random:N[:family][@seed].
+    #[arg(long, num_args = 1.., required = true, value_name = "SPEC")]
+    worlds: Vec<String>,
+    #[command(flatten)]
+    plan: PlanArgs,
+    #[command(flatten)]
+    friction: FrictionArgs,
+    /// Worker threads (each run is single-threaded); default: all cores.
+    #[arg(long, default_value_t = 0)]
+    threads: usize,
+    /// Seed of the sensor noise (the same for every run).
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// The table as CSV; the runs go to OUT with the extension `.runs.jsonl` (resumable).
+    #[arg(long, value_name = "FILE")]
+    out: PathBuf,
+    #[command(flatten)]
+    resume: ResumeArgs,
+}
+
+pub fn run(args: AblateArgs, config: &Config) -> anyhow::Result<i32> {
+    let config = args.friction.apply(config)?;
+    let worlds: Vec<Arc<_>> = world_spec::expand(&args.worlds)?
+        .into_iter()
+        .map(Arc::new)
+        .collect();
+    let n = worlds.len() as u64;
+    let variants = variants(&config.planner);
+    let mut jobs = Vec::with_capacity(variants.len() * worlds.len());
+    for (v, variant) in variants.iter().enumerate() {
+        let mut c = config.clone();
+        c.planner = variant.config.clone();
+        let settings = RunSettings {
+            backend: args.plan.backend,
+            strategy: args.plan.strategy,
+            config: c,
+            seed: args.seed,
+        };
+        for (w, world) in worlds.iter().enumerate() {
+            jobs.push(BatchJob {
+                index: v as u64 * n + w as u64,
+                world: world.clone(),
+                settings: settings.clone(),
+            });
+        }
+    }
+    let runs_path = args.out.with_extension("runs.jsonl");
+    println!(
+        "ablate: {} variants × {} worlds = {} runs ({} backend, {} strategy); runs → {}",
+        variants.len(),
+        n,
+        jobs.len(),
+        args.plan.backend.name(),
+        args.plan.strategy.name(),
+        runs_path.display()
+    );
+    let t0 = std::time::Instant::now();
+    let records = execute(Execution {
+        jobs: &jobs,
+        threads: args.threads,
+        out: &runs_path,
+        existing: args.resume.existing(),
+    })?;
+    let rows = ablation_rows(&variants, n, &records, &config.success);
+    let mut w = csv::Writer::from_writer(Vec::new());
+    for r in &rows {
+        w.serialize(r)?;
+    }
+    write_text(
+        &args.out,
+        &String::from_utf8(w.into_inner().context("writing CSV")?)?,
+    )?;
+    println!(
+        "| left out | success (95% Wilson) | Δ success | coverage | Δ coverage | false W3 (mm) | sim s per run | runs as full | fired in full |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|");
+    for r in &rows {
+        println!(
+            "| {} | {}/{} = {:.1}% ({:.1}–{:.1}%) | {:+.1} | {:.4} | {:+.4} | {:.2} | {:.1} | {}/{} | {} |",
+            if r.variant == "full" {
+                "nothing (full planner)"
+            } else {
+                r.variant.trim_start_matches('-')
+            },
+            r.successes,
+            r.runs,
+            100.0 * r.success_rate,
+            100.0 * r.success_lo,
+            100.0 * r.success_hi,
+            100.0 * r.success_delta,
+            r.coverage_mean,
+            r.coverage_delta,
+            1e3 * r.false_w3_mean_m,
+            r.sim_time_mean_s,
+            r.same_as_full,
+            r.runs,
+            if r.variant == "full" {
+                "–".to_string()
+            } else {
+                r.fired_in_full.to_string()
+            }
+        );
+    }
+    let idle: Vec<&str> = rows
+        .iter()
+        .skip(1)
+        .filter(|r| r.same_as_full == r.runs)
+        .map(|r| r.variant.trim_start_matches('-'))
+        .collect();
+    if idle.is_empty() {
+        println!("every rule changes some run on these worlds");
+    } else {
+        println!(
+            "changed no run on these worlds (candidates for removal): {}",
+            idle.join(", ")
+        );
+    }
+    println!("  wrote {}", args.out.display());
+    println!("  {:.1} s wall", t0.elapsed().as_secs_f64());
+    Ok(if report_failures(&records) { 1 } else { 0 })
+}
