@@ -1,5 +1,6 @@
 //! One job of a batch (a world with its settings) and the record it leaves.
 
+use super::BatchTag;
 use crate::eval::{RunRecord, RunSettings};
 use crate::world::World;
 use serde::{Deserialize, Serialize};
@@ -34,7 +35,8 @@ impl BatchJob {
     }
 }
 
-/// One line of a batch file: the `pullsense run --json` record plus its `index`.
+/// One line of a batch file: the `pullsense run --json` record plus its `index` and the batch's
+/// identity.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct BatchRecord {
     /// Position in the batch.
@@ -42,4 +44,30 @@ pub struct BatchRecord {
     /// The run record (flattened: its fields sit beside `index`).
     #[serde(flatten)]
     pub run: RunRecord,
+    /// The batch and shard this record belongs to (absent in files written before shards).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub batch: Option<BatchTag>,
+}
+
+impl BatchRecord {
+    /// `None` when `other` records the same run (wall time aside, the one field allowed to
+    /// differ between two runs of one job); else the first field that differs, with both values.
+    pub fn differs_from(&self, other: &BatchRecord) -> Option<String> {
+        let fields = |r: &BatchRecord| {
+            let mut r = r.clone();
+            r.run.wall_time_s = 0.0;
+            match serde_json::to_value(&r).expect("records serialise") {
+                serde_json::Value::Object(m) => m,
+                _ => unreachable!("a record is an object"),
+            }
+        };
+        let (a, b) = (fields(self), fields(other));
+        let null = serde_json::Value::Null;
+        a.keys()
+            .chain(b.keys().filter(|k| !a.contains_key(*k)))
+            .find_map(|k| {
+                let (x, y) = (a.get(k).unwrap_or(&null), b.get(k).unwrap_or(&null));
+                (x != y).then(|| format!("`{k}` is {x} here and {y} there"))
+            })
+    }
 }

@@ -3,18 +3,26 @@
 //! The library side is file-free: jobs come in as worlds and settings, finished records go out
 //! through a callback as each run ends (the CLI writes them to JSON lines and reads them back to
 //! resume). Runs are independent and each is deterministic, so the records do not depend on the
-//! thread count (wall time aside).
+//! thread count (wall time aside). A batch splits into shards by index (`shard.rs`) to run on
+//! many machines; every record carries the batch's identity (`tag.rs`), so the shards' records
+//! merge back into the one batch's (`merge.rs`) or are refused.
 
 mod job;
+mod merge;
 mod runner;
+mod shard;
 mod spec;
 mod stats;
 mod summary;
 mod sweep;
+mod tag;
 
 pub use job::{BatchJob, BatchRecord};
+pub use merge::{MergeError, ShardFile, merge_shards};
 pub use runner::run_batch;
+pub use shard::{Shard, SlurmArrayEnv};
 pub use spec::{RandomSpec, random_worlds};
 pub use stats::{percentile, round_sig, wilson_interval};
 pub use summary::Summary;
 pub use sweep::{Band, GridPoint, SweepRow, parse_list, recommend_bands, settings, sweep_rows};
+pub use tag::BatchTag;

@@ -28,6 +28,7 @@ pub fn run_batch(
                 sink(BatchRecord {
                     index: job.index,
                     run: out.record,
+                    batch: None,
                 });
             });
     });

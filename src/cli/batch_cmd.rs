@@ -2,10 +2,11 @@
 
 use super::overrides::{FrictionArgs, PlanArgs, ResumeArgs};
 use super::results_file::{Existing, ResultsFile};
+use super::shard_flag::ShardFlag;
 use super::world_spec;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use pullsense::batch::{BatchJob, BatchRecord, Summary, run_batch};
+use pullsense::batch::{BatchJob, BatchRecord, BatchTag, Shard, Summary, run_batch};
 use pullsense::config::Config;
 use pullsense::eval::{RunSettings, RunStatus};
 use std::path::PathBuf;
@@ -32,12 +33,16 @@ pub struct BatchArgs {
     out: PathBuf,
     #[command(flatten)]
     resume: ResumeArgs,
+    #[command(flatten)]
+    shard: ShardFlag,
 }
 
 /// How a set of jobs is run from the command line.
 pub struct Execution<'a> {
-    /// The jobs.
+    /// The jobs (one shard's, or the whole batch's), in index order.
     pub jobs: &'a [BatchJob],
+    /// The identity every record gets: the whole batch's, and the shard the jobs are.
+    pub tag: &'a BatchTag,
     /// Worker threads (0 = all cores).
     pub threads: usize,
     /// Where records go.
@@ -49,7 +54,7 @@ pub struct Execution<'a> {
 /// Run `exec.jobs` (skipping those already in the results file), with a progress bar on a
 /// terminal; returns every record, resumed and new, in index order.
 pub fn execute(exec: Execution<'_>) -> anyhow::Result<Vec<BatchRecord>> {
-    let file = ResultsFile::open(exec.out, exec.jobs, exec.existing)?;
+    let file = ResultsFile::open(exec.out, exec.jobs, exec.tag, exec.existing)?;
     let todo = exec.jobs.len() - file.done.len();
     if !file.done.is_empty() {
         eprintln!(
@@ -73,7 +78,8 @@ pub fn execute(exec: Execution<'_>) -> anyhow::Result<Vec<BatchRecord>> {
         exec.jobs,
         exec.threads,
         &|i| done.contains_key(&i),
-        &|rec| {
+        &|mut rec| {
+            rec.batch = Some(exec.tag.clone());
             if let Err(e) = file.append(&rec) {
                 failure.lock().unwrap().get_or_insert(e);
             }
@@ -127,19 +133,28 @@ pub fn run(args: BatchArgs, config: &Config) -> anyhow::Result<i32> {
         config: config.clone(),
         seed: args.seed,
     };
-    let jobs = BatchJob::for_worlds(worlds.into_iter().map(Arc::new), &settings);
+    let shard = args.shard.resolve()?;
+    let all_jobs = BatchJob::for_worlds(worlds.into_iter().map(Arc::new), &settings);
+    let tag = BatchTag::of(&all_jobs, shard);
+    let jobs = shard.select(&all_jobs);
     let existing = args.resume.existing();
     let t0 = std::time::Instant::now();
     let records = execute(Execution {
         jobs: &jobs,
+        tag: &tag,
         threads: args.threads,
         out: &args.out,
         existing,
     })?;
     let runs: Vec<_> = records.iter().map(|r| r.run.clone()).collect();
     let summary = Summary::of(&runs, &config.success);
+    let of_shard = if shard == Shard::WHOLE {
+        String::new()
+    } else {
+        format!(" (shard {shard} of a batch of {})", all_jobs.len())
+    };
     println!(
-        "batch: {} runs, {} backend, {} strategy, mu_s {} mu_k {} tau0 {} N·m → {}",
+        "batch: {} runs{of_shard}, {} backend, {} strategy, mu_s {} mu_k {} tau0 {} N·m → {}",
         runs.len(),
         args.plan.backend.name(),
         args.plan.strategy.name(),

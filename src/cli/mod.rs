@@ -5,10 +5,12 @@
 
 mod batch_cmd;
 mod io;
+mod merge_cmd;
 mod overrides;
 mod results_file;
 mod rig_cmd;
 mod run_cmd;
+mod shard_flag;
 mod sweep_cmd;
 mod world_cmd;
 mod world_spec;
@@ -40,6 +42,8 @@ enum Command {
     Batch(batch_cmd::BatchArgs),
     /// Sweep friction × reference torque over worlds: CSV, plot, and the recommended tau0 band.
     Sweep(sweep_cmd::SweepArgs),
+    /// Merge the results files of a sharded batch or sweep (`--shard`) into one, in index order.
+    Merge(merge_cmd::MergeArgs),
     /// Look at the physics rig on a world.
     #[command(subcommand)]
     Rig(rig_cmd::RigCommand),
@@ -81,6 +85,7 @@ fn run(cli: Cli) -> anyhow::Result<i32> {
         Command::Run(args) => run_cmd::run(args, &config),
         Command::Batch(args) => batch_cmd::run(args, &config),
         Command::Sweep(args) => sweep_cmd::run(args, &config),
+        Command::Merge(args) => merge_cmd::run(args, &config),
         Command::Config => {
             print!("{}", pullsense::config::DEFAULT_CONFIG_TOML);
             Ok(0)

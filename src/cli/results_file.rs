@@ -3,7 +3,7 @@
 
 use super::io::bad;
 use anyhow::Context;
-use pullsense::batch::{BatchJob, BatchRecord};
+use pullsense::batch::{BatchJob, BatchRecord, BatchTag, Shard};
 use std::collections::BTreeMap;
 use std::fs::{File, OpenOptions};
 use std::io::Write;
@@ -40,60 +40,116 @@ impl Existing {
     }
 }
 
+/// The records of a results file with their line numbers (from 1), and how many bytes of it they
+/// fill: a torn last line (a kill mid-write) is dropped; any other line that is not a record is
+/// bad input. A missing file has no records.
+pub struct ReadRecords {
+    /// The records, in file order.
+    pub records: Vec<(usize, BatchRecord)>,
+    /// The length of the file without a torn last line.
+    pub keep_bytes: usize,
+}
+
+/// Read the records of `path` (see [`ReadRecords`]).
+pub fn read_records(path: &Path) -> anyhow::Result<ReadRecords> {
+    let shown = path.display().to_string();
+    let text = match std::fs::read(path) {
+        Ok(bytes) => {
+            String::from_utf8(bytes).map_err(|_| bad(format!("{shown}: not UTF-8 text")))?
+        }
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => String::new(),
+        Err(e) => return Err(bad(format!("{shown}: cannot read: {e}"))),
+    };
+    let mut out = ReadRecords {
+        records: Vec::new(),
+        keep_bytes: 0,
+    };
+    let mut offset = 0usize;
+    let lines: Vec<&str> = text.split_inclusive('\n').collect();
+    for (i, line) in lines.iter().enumerate() {
+        let last = i + 1 == lines.len();
+        let body = line.trim();
+        if !body.is_empty() {
+            match serde_json::from_str::<BatchRecord>(body) {
+                Ok(rec) => out.records.push((i + 1, rec)),
+                // A kill mid-write leaves a torn last line: drop it.
+                Err(_) if last && !line.ends_with('\n') => break,
+                Err(e) => {
+                    return Err(bad(format!(
+                        "{shown}: line {}: not a run record: {e}",
+                        i + 1
+                    )));
+                }
+            }
+        }
+        offset += line.len();
+        out.keep_bytes = offset;
+    }
+    Ok(out)
+}
+
+/// The records of `path`, which must hold every one of `jobs` (`--from-runs`): each checked as on
+/// resume, in index order.
+pub fn read_complete(
+    path: &Path,
+    jobs: &[BatchJob],
+    tag: &BatchTag,
+) -> anyhow::Result<Vec<BatchRecord>> {
+    let shown = path.display().to_string();
+    if !path.exists() {
+        return Err(bad(format!("{shown}: no such file")));
+    }
+    let mut done = BTreeMap::new();
+    for (line, rec) in read_records(path)?.records {
+        check_belongs(&shown, line, &rec, jobs, tag)?;
+        done.entry(rec.index).or_insert(rec);
+    }
+    if let Some(job) = jobs.iter().find(|j| !done.contains_key(&j.index)) {
+        return Err(bad(format!(
+            "{shown}: index {} (`{}`) is missing: the file holds {} of the {} runs; merge every shard first",
+            job.index,
+            job.world.name(),
+            done.len(),
+            jobs.len()
+        )));
+    }
+    Ok(done.into_values().collect())
+}
+
 impl ResultsFile {
-    /// Open `path` for `jobs`. On resume, every record must belong to this batch (same index,
-    /// world, backend, strategy, friction and torque); a torn last line from a kill is dropped.
-    pub fn open(path: &Path, jobs: &[BatchJob], existing: Existing) -> anyhow::Result<Self> {
+    /// Open `path` for `jobs` (in index order) of the batch `tag` names. On resume, every record
+    /// must belong to this batch and shard (same index, world, backend, strategy, friction,
+    /// torque, and batch identity); a torn last line from a kill is dropped.
+    pub fn open(
+        path: &Path,
+        jobs: &[BatchJob],
+        tag: &BatchTag,
+        existing: Existing,
+    ) -> anyhow::Result<Self> {
         let shown = path.display().to_string();
         if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
             std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
         }
         let mut done = BTreeMap::new();
-        let text = match std::fs::read(path) {
-            Ok(bytes) => {
-                String::from_utf8(bytes).map_err(|_| bad(format!("{shown}: not UTF-8 text")))?
-            }
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => String::new(),
-            Err(e) => return Err(bad(format!("{shown}: cannot read: {e}"))),
-        };
         let mut keep_bytes = 0usize;
-        if !text.trim().is_empty() {
-            match existing {
-                Existing::Refuse => {
+        match existing {
+            Existing::Refuse => {
+                let held =
+                    std::fs::read(path).is_ok_and(|b| b.iter().any(|c| !c.is_ascii_whitespace()));
+                if held {
                     return Err(bad(format!(
                         "{shown}: already holds results; pass --resume to finish that batch or --overwrite to start again"
                     )));
                 }
-                Existing::Overwrite => {}
-                Existing::Resume => {
-                    let mut offset = 0usize;
-                    let lines: Vec<&str> = text.split_inclusive('\n').collect();
-                    for (i, line) in lines.iter().enumerate() {
-                        let last = i + 1 == lines.len();
-                        let body = line.trim();
-                        if body.is_empty() {
-                            offset += line.len();
-                            keep_bytes = offset;
-                            continue;
-                        }
-                        match serde_json::from_str::<BatchRecord>(body) {
-                            Ok(rec) => {
-                                check_belongs(&shown, i + 1, &rec, jobs)?;
-                                done.entry(rec.index).or_insert(rec);
-                                offset += line.len();
-                                keep_bytes = offset;
-                            }
-                            // A kill mid-write leaves a torn last line: drop it.
-                            Err(_) if last && !line.ends_with('\n') => {}
-                            Err(e) => {
-                                return Err(bad(format!(
-                                    "{shown}: line {}: not a run record: {e}",
-                                    i + 1
-                                )));
-                            }
-                        }
-                    }
+            }
+            Existing::Overwrite => {}
+            Existing::Resume => {
+                let read = read_records(path)?;
+                for (line, rec) in read.records {
+                    check_belongs(&shown, line, &rec, jobs, tag)?;
+                    done.entry(rec.index).or_insert(rec);
                 }
+                keep_bytes = read.keep_bytes;
             }
         }
         let file = OpenOptions::new()
@@ -147,14 +203,37 @@ fn check_belongs(
     line: usize,
     rec: &BatchRecord,
     jobs: &[BatchJob],
+    tag: &BatchTag,
 ) -> anyhow::Result<()> {
-    let Some(job) = jobs.iter().find(|j| j.index == rec.index) else {
+    if let Some(theirs) = &rec.batch {
+        let why = tag.differs_from(theirs).or_else(|| {
+            (theirs.shard != tag.shard).then(|| {
+                format!(
+                    "it is from shard {}, this is shard {}",
+                    theirs.shard, tag.shard
+                )
+            })
+        });
+        if let Some(why) = why {
+            return Err(bad(format!(
+                "{file}: line {line}: record index {} is not from this batch ({why}); resume with the same --worlds, settings and --shard",
+                rec.index
+            )));
+        }
+    }
+    let Ok(at) = jobs.binary_search_by_key(&rec.index, |j| j.index) else {
         return Err(bad(format!(
-            "{file}: line {line}: record index {} is not in this batch ({} runs); resume with the same --worlds and settings",
+            "{file}: line {line}: record index {} is not in this batch ({} runs{}); resume with the same --worlds, settings and --shard",
             rec.index,
-            jobs.len()
+            jobs.len(),
+            if tag.shard == Shard::WHOLE {
+                String::new()
+            } else {
+                format!(" in shard {}", tag.shard)
+            }
         )));
     };
+    let job = &jobs[at];
     let r = &rec.run;
     let cfg = &job.settings.config.rig;
     let same = r.world == job.world.name()

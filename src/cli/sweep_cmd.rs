@@ -4,10 +4,14 @@
 use super::batch_cmd::{Execution, execute, report_failures};
 use super::io::{bad, write_text};
 use super::overrides::{ResumeArgs, flag_names, set};
+use super::results_file::read_complete;
+use super::shard_flag::ShardFlag;
 use super::world_spec;
 use anyhow::Context;
 use clap::Args;
-use pullsense::batch::{BatchJob, GridPoint, parse_list, recommend_bands, round_sig, sweep_rows};
+use pullsense::batch::{
+    BatchJob, BatchTag, GridPoint, Shard, parse_list, recommend_bands, round_sig, sweep_rows,
+};
 use pullsense::config::Config;
 use pullsense::eval::{Backend, RunSettings, Strategy};
 use pullsense::render::render_sweep;
@@ -43,15 +47,30 @@ pub struct SweepArgs {
     /// Seed of the sensor noise.
     #[arg(long, default_value_t = 0)]
     seed: u64,
-    /// CSV output, one row per grid point. The runs go to the same path with `.runs.jsonl`.
-    #[arg(long, value_name = "FILE")]
-    out: PathBuf,
+    /// CSV output, one row per grid point. The runs go to the same path with `.runs.jsonl`
+    /// unless `--runs` says otherwise. Not with `--shard` (a shard writes only its runs).
+    #[arg(
+        long,
+        value_name = "FILE",
+        required_unless_present = "shard",
+        conflicts_with = "shard"
+    )]
+    out: Option<PathBuf>,
     /// Draw success and time against tau0 as SVG.
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", conflicts_with = "shard")]
     plot: Option<PathBuf>,
-    /// `--resume` / `--overwrite` act on the `.runs.jsonl` file.
+    /// The runs file (one JSON record per run); required with `--shard`.
+    #[arg(long, value_name = "FILE")]
+    runs: Option<PathBuf>,
+    /// Run nothing: take every run from this results file (the `merge` of the shards of this
+    /// same sweep: the same grid, worlds and settings) and write the CSV, plot and bands.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["shard", "runs", "resume", "overwrite"])]
+    from_runs: Option<PathBuf>,
+    /// `--resume` / `--overwrite` act on the runs file.
     #[command(flatten)]
     resume: ResumeArgs,
+    #[command(flatten)]
+    shard: ShardFlag,
 }
 
 fn list(flag: &str, text: &str) -> anyhow::Result<Vec<f64>> {
@@ -144,35 +163,77 @@ pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
             });
         }
     }
-    let runs_path = args.out.with_extension("runs.jsonl");
-    let existing = args.resume.existing();
-    println!(
-        "sweep: {} grid points × {} worlds = {} runs ({} backend); runs → {}",
+    let shard = args.shard.resolve()?;
+    let tag = BatchTag::of(&jobs, shard);
+    let t0 = std::time::Instant::now();
+    let head = format!(
+        "sweep: {} grid points × {} worlds = {} runs ({} backend)",
         points.len(),
         n,
         jobs.len(),
         args.backend.name(),
-        runs_path.display()
     );
-    if args.backend == Backend::Ideal {
-        println!(
-            "  note: the ideal backend has no friction and no torque law; every grid point gives the same runs"
-        );
-    }
-    let t0 = std::time::Instant::now();
-    let records = execute(Execution {
-        jobs: &jobs,
-        threads: args.threads,
-        out: &runs_path,
-        existing,
-    })?;
+    let ideal_note = || {
+        if args.backend == Backend::Ideal {
+            println!(
+                "  note: the ideal backend has no friction and no torque law; every grid point gives the same runs"
+            );
+        }
+    };
+    let records = if let Some(from) = &args.from_runs {
+        println!("{head}; runs from {}", from.display());
+        ideal_note();
+        read_complete(from, &jobs, &tag)?
+    } else {
+        let runs_path = match (&args.runs, &args.out) {
+            (Some(p), _) => p.clone(),
+            (None, Some(out)) if shard == Shard::WHOLE => out.with_extension("runs.jsonl"),
+            _ => {
+                return Err(bad(
+                    "command line: --shard needs --runs FILE (each shard writes its own runs file)",
+                ));
+            }
+        };
+        let mine = shard.select(&jobs);
+        if shard == Shard::WHOLE {
+            println!("{head}; runs → {}", runs_path.display());
+        } else {
+            println!(
+                "{head}; shard {shard}: {} of them → {}",
+                mine.len(),
+                runs_path.display()
+            );
+        }
+        ideal_note();
+        let records = execute(Execution {
+            jobs: &mine,
+            tag: &tag,
+            threads: args.threads,
+            out: &runs_path,
+            existing: args.resume.existing(),
+        })?;
+        if shard != Shard::WHOLE {
+            println!(
+                "  shard {shard} done: {} runs in {:.1} s wall; `pullsense merge` the {} shards' runs files, then `pullsense sweep` with these grid flags and --from-runs MERGED",
+                records.len(),
+                t0.elapsed().as_secs_f64(),
+                shard.n()
+            );
+            return Ok(if report_failures(&records) { 1 } else { 0 });
+        }
+        records
+    };
+    let out = args
+        .out
+        .as_ref()
+        .ok_or_else(|| bad("command line: --out FILE is required"))?;
     let rows = sweep_rows(&points, n, &records, &config.success);
     let mut w = csv::Writer::from_writer(Vec::new());
     for r in &rows {
         w.serialize(r)?;
     }
     let text = String::from_utf8(w.into_inner().context("writing CSV")?)?;
-    write_text(&args.out, &text)?;
+    write_text(out, &text)?;
     println!(
         "{:>8} {:>6} {:>6} {:>7} {:>6} {:>17} {:>8} {:>8} {:>9} {:>7} {:>7} {:>9}",
         "strategy",
@@ -223,7 +284,7 @@ pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
             b.fastest_sim_time_s
         );
     }
-    println!("  wrote {}", args.out.display());
+    println!("  wrote {}", out.display());
     if let Some(path) = &args.plot {
         let title = format!(
             "pullsense sweep: {} worlds, {} backend",

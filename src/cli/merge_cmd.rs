@@ -1,0 +1,92 @@
+//! `pullsense merge`: the results files of a sharded batch or sweep, checked and joined into the
+//! one results file the unsharded batch would have written.
+
+use super::batch_cmd::report_failures;
+use super::io::{bad, write_text};
+use super::results_file::read_records;
+use anyhow::Context;
+use clap::Args;
+use pullsense::batch::{ShardFile, Summary, merge_shards};
+use pullsense::config::Config;
+use std::path::PathBuf;
+
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// The merged results file, written in index order.
+    #[arg(long, value_name = "FILE")]
+    out: PathBuf,
+    /// Replace `--out` when it already holds something.
+    #[arg(long)]
+    overwrite: bool,
+    /// The shards' results files (`batch --shard` / `sweep --shard`), in any order.
+    #[arg(required = true, value_name = "SHARD")]
+    shards: Vec<PathBuf>,
+}
+
+pub fn run(args: MergeArgs, config: &Config) -> anyhow::Result<i32> {
+    let same_file = |p: &PathBuf| match (p.canonicalize(), args.out.canonicalize()) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
+    };
+    if let Some(p) = args.shards.iter().find(|p| same_file(p)) {
+        return Err(bad(format!(
+            "command line: --out {} is also a shard file to merge ({}); write the merge elsewhere",
+            args.out.display(),
+            p.display()
+        )));
+    }
+    let held = std::fs::read(&args.out).is_ok_and(|b| b.iter().any(|c| !c.is_ascii_whitespace()));
+    if held && !args.overwrite {
+        return Err(bad(format!(
+            "{}: already holds results; pass --overwrite to replace it",
+            args.out.display()
+        )));
+    }
+    let mut read = Vec::with_capacity(args.shards.len());
+    let mut seen = Vec::with_capacity(args.shards.len());
+    for path in &args.shards {
+        if !path.is_file() {
+            return Err(bad(format!("{}: no such file", path.display())));
+        }
+        let real = path.canonicalize().unwrap_or_else(|_| path.clone());
+        if seen.contains(&real) {
+            return Err(bad(format!(
+                "command line: {} is given twice; give each shard file once",
+                path.display()
+            )));
+        }
+        seen.push(real);
+        read.push((path.display().to_string(), read_records(path)?.records));
+    }
+    let files: Vec<ShardFile<'_>> = read
+        .iter()
+        .map(|(name, records)| ShardFile { name, records })
+        .collect();
+    let merged = merge_shards(&files).map_err(|e| bad(e.to_string()))?;
+    let mut text = String::new();
+    for r in &merged {
+        text.push_str(&serde_json::to_string(r)?);
+        text.push('\n');
+    }
+    let tmp = args.out.with_extension("jsonl.tmp");
+    write_text(&tmp, &text)?;
+    std::fs::rename(&tmp, &args.out)
+        .with_context(|| format!("renaming {} to {}", tmp.display(), args.out.display()))?;
+    // Every record was checked to come from the same split; the first one says into how many.
+    let shards = read
+        .iter()
+        .flat_map(|(_, records)| records)
+        .find_map(|(_, r)| r.batch.as_ref())
+        .map_or(1, |t| t.shard.n());
+    let runs: Vec<_> = merged.iter().map(|r| r.run.clone()).collect();
+    println!(
+        "merge: {} runs from {} files ({} shards) → {}",
+        runs.len(),
+        args.shards.len(),
+        shards,
+        args.out.display()
+    );
+    print!("{}", Summary::of(&runs, &config.success));
+    report_failures(&merged);
+    Ok(0)
+}
