@@ -216,7 +216,7 @@ pub fn merge_shards(files: &[ShardFile<'_>]) -> Result<Vec<BatchRecord>, MergeEr
                 names.push(here.0.clone());
             }
             if let Some((prev, place)) = by_index.get(&rec.index) {
-                return Err(match prev.differs_from(rec) {
+                return Err(match rec.differs_from(prev) {
                     None => MergeError::Duplicate {
                         index: rec.index,
                         first: place.clone(),
