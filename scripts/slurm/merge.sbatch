@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# The merge job of a sharded pullsense batch or sweep: runs once every shard succeeded.
+#
+#   sbatch --dependency=afterok:ARRAY_JOB_ID scripts/slurm/merge.sbatch batch DIR BATCH-FLAGS...
+#   sbatch --dependency=afterok:ARRAY_JOB_ID scripts/slurm/merge.sbatch sweep DIR SWEEP-FLAGS...
+#
+# Merges DIR/shard-*.jsonl into DIR/runs.jsonl (`pullsense merge`: one batch, every index once)
+# and prints the summary. For a sweep it then writes DIR/sweep.csv, DIR/sweep.svg and the
+# recommended tau0 bands from the merged runs (`pullsense sweep SWEEP-FLAGS --from-runs`), exactly
+# as the sweep on one machine does. PULLSENSE names the binary (default: pullsense on PATH).
+#SBATCH --job-name=pullsense-merge
+#SBATCH --ntasks=1
+#SBATCH --cpus-per-task=1
+#SBATCH --output=pullsense-merge-%j.log
+set -euo pipefail
+kind=${1:?usage: merge.sbatch batch|sweep DIR FLAGS...}
+dir=${2:?usage: merge.sbatch batch|sweep DIR FLAGS...}
+shift 2
+pullsense=${PULLSENSE:-pullsense}
+shopt -s nullglob
+shards=("$dir"/shard-*.jsonl)
+if [ "${#shards[@]}" = 0 ]; then
+    echo "error: $dir holds no shard-*.jsonl file" >&2
+    exit 2
+fi
+"$pullsense" merge --overwrite --out "$dir/runs.jsonl" "${shards[@]}"
+case "$kind" in
+batch) ;;
+sweep)
+    "$pullsense" sweep "$@" --from-runs "$dir/runs.jsonl" \
+        --out "$dir/sweep.csv" --plot "$dir/sweep.svg"
+    ;;
+*)
+    echo "error: the first argument is batch or sweep, not \`$kind\`" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# One shard of a pullsense sweep: one task of a Slurm array job, one task per shard, one core.
+#
+#   sbatch --array=0-$((N - 1)) scripts/slurm/sweep.sbatch DIR SWEEP-FLAGS...
+#
+# Array task I runs shard I+1 of N (`--shard slurm`) of the sweep's runs (every grid point times
+# every world) into DIR/shard-I.jsonl, resuming that file if it is there. SWEEP-FLAGS are the
+# grid and what else defines the runs (--mu-s, --mu-k or --mu-ratio, --tau0, --strategy,
+# --worlds, --backend, --seed, --config), the same for every task and for the merge job; not
+# --out, --plot, --runs, --threads, --shard or --resume, which the scripts set.
+# PULLSENSE_SHARD=K/N overrides the shard (a task resubmitted on its own: see `submit --retry`);
+# PULLSENSE names the binary (default: pullsense on PATH). `scripts/slurm/submit` runs this.
+#SBATCH --job-name=pullsense-sweep
+#SBATCH --ntasks=1
+#SBATCH --cpus-per-task=1
+#SBATCH --output=pullsense-sweep-%A_%a.log
+set -euo pipefail
+dir=${1:?usage: sbatch --array=0-N-1 sweep.sbatch DIR SWEEP-FLAGS...}
+shift
+task=${SLURM_ARRAY_TASK_ID:?this script runs as a Slurm array task (sbatch --array=...)}
+mkdir -p "$dir"
+rc=0
+"${PULLSENSE:-pullsense}" sweep "$@" --threads "${SLURM_CPUS_PER_TASK:-1}" \
+    --shard "${PULLSENSE_SHARD:-slurm}" --runs "$dir/shard-$task.jsonl" --resume || rc=$?
+# Exit 1 means some runs ended in error or divergence: they are records in the shard file, so the
+# shard is done. (A shard that could not write its runs leaves them missing, and merge says so.)
+if [ "$rc" = 1 ]; then
+    echo "note: some runs of this shard ended in error or divergence; their records are in $dir/shard-$task.jsonl" >&2
+    rc=0
+fi
+exit "$rc"
