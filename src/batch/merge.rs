@@ -261,3 +261,93 @@ pub fn merge_shards(files: &[ShardFile<'_>]) -> Result<Vec<BatchRecord>, MergeEr
         })
         .collect())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::batch::{BatchJob, RandomSpec, random_worlds, run_batch};
+    use crate::eval::{Backend, RunSettings};
+    use crate::world::Family;
+    use std::sync::{Arc, Mutex};
+
+    /// The records of 5 ideal runs, each tagged as shard `K/n` of the batch, grouped by shard.
+    fn shard_records(n: u64) -> (Vec<BatchRecord>, Vec<Vec<(usize, BatchRecord)>>) {
+        let worlds = random_worlds(RandomSpec {
+            count: 5,
+            family: Family::Pits,
+            seed: 20,
+        });
+        let settings = RunSettings {
+            backend: Backend::Ideal,
+            ..RunSettings::default()
+        };
+        let jobs = BatchJob::for_worlds(worlds.into_iter().map(Arc::new), &settings);
+        let out = Mutex::new(Vec::new());
+        run_batch(&jobs, 1, &|_| false, &|r| out.lock().unwrap().push(r)).unwrap();
+        let mut records = out.into_inner().unwrap();
+        records.sort_by_key(|r| r.index);
+        let whole = BatchTag::of(&jobs, Shard::WHOLE);
+        let mut files = vec![Vec::new(); n as usize];
+        for r in &records {
+            let shard = Shard::of_index(r.index, n);
+            let rec = BatchRecord {
+                batch: Some(whole.for_shard(shard)),
+                ..r.clone()
+            };
+            let file: &mut Vec<_> = &mut files[shard.k() as usize - 1];
+            file.push((file.len() + 1, rec));
+        }
+        let tagged = records
+            .into_iter()
+            .map(|r| BatchRecord {
+                batch: Some(whole.clone()),
+                ..r
+            })
+            .collect();
+        (tagged, files)
+    }
+
+    fn merge(files: &[Vec<(usize, BatchRecord)>]) -> Result<Vec<BatchRecord>, MergeError> {
+        let names: Vec<String> = (1..=files.len()).map(|k| format!("s{k}")).collect();
+        let views: Vec<ShardFile<'_>> = files
+            .iter()
+            .zip(&names)
+            .map(|(records, name)| ShardFile { name, records })
+            .collect();
+        merge_shards(&views)
+    }
+
+    #[test]
+    fn shards_merge_back_into_the_whole_batch() {
+        let (whole, mut files) = shard_records(2);
+        assert_eq!(merge(&files).unwrap(), whole);
+        files.reverse();
+        assert_eq!(merge(&files).unwrap(), whole, "file order does not matter");
+    }
+
+    #[test]
+    fn merges_refuse_gaps_repeats_and_strangers() {
+        let (_, files) = shard_records(2);
+        let e = merge(&files[..1]).unwrap_err();
+        assert!(matches!(e, MergeError::Missing { index: 1, .. }), "{e}");
+        let twice = [files[0].clone(), files[1].clone(), files[1][..1].to_vec()];
+        let e = merge(&twice).unwrap_err();
+        assert!(matches!(e, MergeError::Duplicate { index: 1, .. }), "{e}");
+        assert!(
+            e.to_string()
+                .starts_with("s3: line 1: index 1 is also at s2:1"),
+            "{e}"
+        );
+        let mut changed = files[1][..1].to_vec();
+        changed[0].1.run.steps += 1;
+        let e = merge(&[files[0].clone(), files[1].clone(), changed]).unwrap_err();
+        assert!(e.to_string().contains("`steps`"), "{e}");
+        let mut other = files[1].clone();
+        for (_, r) in &mut other {
+            r.batch.as_mut().unwrap().settings = "0".repeat(16);
+        }
+        let e = merge(&[files[0].clone(), other]).unwrap_err();
+        assert!(matches!(e, MergeError::OtherBatch { index: 1, .. }), "{e}");
+        assert_eq!(merge(&[]).unwrap_err(), MergeError::NoRecords);
+    }
+}
