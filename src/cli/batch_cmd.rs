@@ -9,6 +9,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use pullsense::batch::{BatchJob, BatchRecord, BatchTag, Shard, Summary, run_batch};
 use pullsense::config::Config;
 use pullsense::eval::{RunSettings, RunStatus};
+use std::borrow::Cow;
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 
@@ -39,10 +40,8 @@ pub struct BatchArgs {
 
 /// How a set of jobs is run from the command line.
 pub struct Execution<'a> {
-    /// The jobs (one shard's, or the whole batch's), in index order.
+    /// The whole batch's jobs, in index order.
     pub jobs: &'a [BatchJob],
-    /// The identity every record gets: the whole batch's, and the shard the jobs are.
-    pub tag: &'a BatchTag,
     /// Worker threads (0 = all cores).
     pub threads: usize,
     /// Where records go.
@@ -51,17 +50,44 @@ pub struct Execution<'a> {
     pub existing: Existing,
 }
 
-/// Run `exec.jobs` (skipping those already in the results file), with a progress bar on a
-/// terminal; returns every record, resumed and new, in index order.
-pub fn execute(exec: Execution<'_>) -> anyhow::Result<Vec<BatchRecord>> {
-    let file = ResultsFile::open(exec.out, exec.jobs, exec.tag, exec.existing)?;
-    let todo = exec.jobs.len() - file.done.len();
+/// An [`Execution`] of one shard of its jobs (an `Execution` itself is the whole batch, `1/1`).
+pub struct ShardExecution<'a> {
+    exec: Execution<'a>,
+    shard: Shard,
+}
+
+impl<'a> Execution<'a> {
+    /// Run only `shard` of the jobs.
+    pub fn shard(self, shard: Shard) -> ShardExecution<'a> {
+        ShardExecution { exec: self, shard }
+    }
+}
+
+impl<'a> From<Execution<'a>> for ShardExecution<'a> {
+    fn from(exec: Execution<'a>) -> Self {
+        exec.shard(Shard::WHOLE)
+    }
+}
+
+/// Run the jobs of the shard (skipping those already in the results file), with a progress bar
+/// on a terminal, tagging every record with the whole batch's identity and the shard; returns
+/// the shard's records, resumed and new, in index order.
+pub fn execute<'a>(run: impl Into<ShardExecution<'a>>) -> anyhow::Result<Vec<BatchRecord>> {
+    let ShardExecution { exec, shard } = run.into();
+    let tag = BatchTag::of(exec.jobs, shard);
+    let jobs: Cow<'_, [BatchJob]> = if shard == Shard::WHOLE {
+        Cow::Borrowed(exec.jobs)
+    } else {
+        Cow::Owned(shard.select(exec.jobs))
+    };
+    let file = ResultsFile::open(exec.out, &jobs, &tag, exec.existing)?;
+    let todo = jobs.len() - file.done.len();
     if !file.done.is_empty() {
         eprintln!(
             "resuming {}: {} of {} runs already done",
             exec.out.display(),
             file.done.len(),
-            exec.jobs.len()
+            jobs.len()
         );
     }
     let bar = ProgressBar::with_draw_target(Some(todo as u64), ProgressDrawTarget::stderr());
@@ -75,11 +101,11 @@ pub fn execute(exec: Execution<'_>) -> anyhow::Result<Vec<BatchRecord>> {
     let failure: Mutex<Option<anyhow::Error>> = Mutex::new(None);
     let done = &file.done;
     run_batch(
-        exec.jobs,
+        &jobs,
         exec.threads,
         &|i| done.contains_key(&i),
         &|mut rec| {
-            rec.batch = Some(exec.tag.clone());
+            rec.batch = Some(tag.clone());
             if let Err(e) = file.append(&rec) {
                 failure.lock().unwrap().get_or_insert(e);
             }
@@ -134,24 +160,24 @@ pub fn run(args: BatchArgs, config: &Config) -> anyhow::Result<i32> {
         seed: args.seed,
     };
     let shard = args.shard.resolve()?;
-    let all_jobs = BatchJob::for_worlds(worlds.into_iter().map(Arc::new), &settings);
-    let tag = BatchTag::of(&all_jobs, shard);
-    let jobs = shard.select(&all_jobs);
+    let jobs = BatchJob::for_worlds(worlds.into_iter().map(Arc::new), &settings);
     let existing = args.resume.existing();
     let t0 = std::time::Instant::now();
-    let records = execute(Execution {
-        jobs: &jobs,
-        tag: &tag,
-        threads: args.threads,
-        out: &args.out,
-        existing,
-    })?;
+    let records = execute(
+        Execution {
+            jobs: &jobs,
+            threads: args.threads,
+            out: &args.out,
+            existing,
+        }
+        .shard(shard),
+    )?;
     let runs: Vec<_> = records.iter().map(|r| r.run.clone()).collect();
     let summary = Summary::of(&runs, &config.success);
     let of_shard = if shard == Shard::WHOLE {
         String::new()
     } else {
-        format!(" (shard {shard} of a batch of {})", all_jobs.len())
+        format!(" (shard {shard} of a batch of {})", jobs.len())
     };
     println!(
         "batch: {} runs{of_shard}, {} backend, {} strategy, mu_s {} mu_k {} tau0 {} N·m → {}",

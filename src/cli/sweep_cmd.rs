@@ -164,7 +164,6 @@ pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
         }
     }
     let shard = args.shard.resolve()?;
-    let tag = BatchTag::of(&jobs, shard);
     let t0 = std::time::Instant::now();
     let head = format!(
         "sweep: {} grid points × {} worlds = {} runs ({} backend)",
@@ -183,7 +182,7 @@ pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
     let records = if let Some(from) = &args.from_runs {
         println!("{head}; runs from {}", from.display());
         ideal_note();
-        read_complete(from, &jobs, &tag)?
+        read_complete(from, &jobs, &BatchTag::of(&jobs, Shard::WHOLE))?
     } else {
         let runs_path = match (&args.runs, &args.out) {
             (Some(p), _) => p.clone(),
@@ -194,24 +193,25 @@ pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
                 ));
             }
         };
-        let mine = shard.select(&jobs);
         if shard == Shard::WHOLE {
             println!("{head}; runs → {}", runs_path.display());
         } else {
             println!(
                 "{head}; shard {shard}: {} of them → {}",
-                mine.len(),
+                jobs.iter().filter(|j| shard.holds(j.index)).count(),
                 runs_path.display()
             );
         }
         ideal_note();
-        let records = execute(Execution {
-            jobs: &mine,
-            tag: &tag,
-            threads: args.threads,
-            out: &runs_path,
-            existing: args.resume.existing(),
-        })?;
+        let records = execute(
+            Execution {
+                jobs: &jobs,
+                threads: args.threads,
+                out: &runs_path,
+                existing: args.resume.existing(),
+            }
+            .shard(shard),
+        )?;
         if shard != Shard::WHOLE {
             println!(
                 "  shard {shard} done: {} runs in {:.1} s wall; `pullsense merge` the {} shards' runs files, then `pullsense sweep` with these grid flags and --from-runs MERGED",
