@@ -2,12 +2,14 @@
 
 use super::overrides::{FrictionArgs, PlanArgs, ResumeArgs};
 use super::results_file::{Existing, ResultsFile};
+use super::shard_flag::ShardFlag;
 use super::world_spec;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use pullsense::batch::{BatchJob, BatchRecord, Summary, run_batch};
+use pullsense::batch::{BatchJob, BatchRecord, BatchTag, Shard, Summary, run_batch};
 use pullsense::config::Config;
 use pullsense::eval::{RunSettings, RunStatus};
+use std::borrow::Cow;
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 
@@ -32,11 +34,13 @@ pub struct BatchArgs {
     out: PathBuf,
     #[command(flatten)]
     resume: ResumeArgs,
+    #[command(flatten)]
+    shard: ShardFlag,
 }
 
 /// How a set of jobs is run from the command line.
 pub struct Execution<'a> {
-    /// The jobs.
+    /// The whole batch's jobs, in index order.
     pub jobs: &'a [BatchJob],
     /// Worker threads (0 = all cores).
     pub threads: usize,
@@ -46,17 +50,44 @@ pub struct Execution<'a> {
     pub existing: Existing,
 }
 
-/// Run `exec.jobs` (skipping those already in the results file), with a progress bar on a
-/// terminal; returns every record, resumed and new, in index order.
-pub fn execute(exec: Execution<'_>) -> anyhow::Result<Vec<BatchRecord>> {
-    let file = ResultsFile::open(exec.out, exec.jobs, exec.existing)?;
-    let todo = exec.jobs.len() - file.done.len();
+/// An [`Execution`] of one shard of its jobs (an `Execution` itself is the whole batch, `1/1`).
+pub struct ShardExecution<'a> {
+    exec: Execution<'a>,
+    shard: Shard,
+}
+
+impl<'a> Execution<'a> {
+    /// Run only `shard` of the jobs.
+    pub fn shard(self, shard: Shard) -> ShardExecution<'a> {
+        ShardExecution { exec: self, shard }
+    }
+}
+
+impl<'a> From<Execution<'a>> for ShardExecution<'a> {
+    fn from(exec: Execution<'a>) -> Self {
+        exec.shard(Shard::WHOLE)
+    }
+}
+
+/// Run the jobs of the shard (skipping those already in the results file), with a progress bar
+/// on a terminal, tagging every record with the whole batch's identity and the shard; returns
+/// the shard's records, resumed and new, in index order.
+pub fn execute<'a>(run: impl Into<ShardExecution<'a>>) -> anyhow::Result<Vec<BatchRecord>> {
+    let ShardExecution { exec, shard } = run.into();
+    let tag = BatchTag::of(exec.jobs, shard);
+    let jobs: Cow<'_, [BatchJob]> = if shard == Shard::WHOLE {
+        Cow::Borrowed(exec.jobs)
+    } else {
+        Cow::Owned(shard.select(exec.jobs))
+    };
+    let file = ResultsFile::open(exec.out, &jobs, &tag, exec.existing)?;
+    let todo = jobs.len() - file.done.len();
     if !file.done.is_empty() {
         eprintln!(
             "resuming {}: {} of {} runs already done",
             exec.out.display(),
             file.done.len(),
-            exec.jobs.len()
+            jobs.len()
         );
     }
     let bar = ProgressBar::with_draw_target(Some(todo as u64), ProgressDrawTarget::stderr());
@@ -70,10 +101,11 @@ pub fn execute(exec: Execution<'_>) -> anyhow::Result<Vec<BatchRecord>> {
     let failure: Mutex<Option<anyhow::Error>> = Mutex::new(None);
     let done = &file.done;
     run_batch(
-        exec.jobs,
+        &jobs,
         exec.threads,
         &|i| done.contains_key(&i),
-        &|rec| {
+        &|mut rec| {
+            rec.batch = Some(tag.clone());
             if let Err(e) = file.append(&rec) {
                 failure.lock().unwrap().get_or_insert(e);
             }
@@ -127,19 +159,28 @@ pub fn run(args: BatchArgs, config: &Config) -> anyhow::Result<i32> {
         config: config.clone(),
         seed: args.seed,
     };
+    let shard = args.shard.resolve()?;
     let jobs = BatchJob::for_worlds(worlds.into_iter().map(Arc::new), &settings);
     let existing = args.resume.existing();
     let t0 = std::time::Instant::now();
-    let records = execute(Execution {
-        jobs: &jobs,
-        threads: args.threads,
-        out: &args.out,
-        existing,
-    })?;
+    let records = execute(
+        Execution {
+            jobs: &jobs,
+            threads: args.threads,
+            out: &args.out,
+            existing,
+        }
+        .shard(shard),
+    )?;
     let runs: Vec<_> = records.iter().map(|r| r.run.clone()).collect();
     let summary = Summary::of(&runs, &config.success);
+    let of_shard = if shard == Shard::WHOLE {
+        String::new()
+    } else {
+        format!(" (shard {shard} of a batch of {})", jobs.len())
+    };
     println!(
-        "batch: {} runs, {} backend, {} strategy, mu_s {} mu_k {} tau0 {} N·m → {}",
+        "batch: {} runs{of_shard}, {} backend, {} strategy, mu_s {} mu_k {} tau0 {} N·m → {}",
         runs.len(),
         args.plan.backend.name(),
         args.plan.strategy.name(),

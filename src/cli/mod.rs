@@ -6,10 +6,12 @@
 mod ablate_cmd;
 mod batch_cmd;
 mod io;
+mod merge_cmd;
 mod overrides;
 mod results_file;
 mod rig_cmd;
 mod run_cmd;
+mod shard_flag;
 mod sweep_cmd;
 mod world_cmd;
 mod world_spec;
@@ -43,6 +45,8 @@ enum Command {
     Sweep(sweep_cmd::SweepArgs),
     /// Leave each named planner rule out in turn and compare with the full planner.
     Ablate(ablate_cmd::AblateArgs),
+    /// Merge the results files of a sharded batch or sweep (`--shard`) into one, in index order.
+    Merge(merge_cmd::MergeArgs),
     /// Look at the physics rig on a world.
     #[command(subcommand)]
     Rig(rig_cmd::RigCommand),
@@ -85,6 +89,7 @@ fn run(cli: Cli) -> anyhow::Result<i32> {
         Command::Batch(args) => batch_cmd::run(args, &config),
         Command::Sweep(args) => sweep_cmd::run(args, &config),
         Command::Ablate(args) => ablate_cmd::run(args, &config),
+        Command::Merge(args) => merge_cmd::run(args, &config),
         Command::Config => {
             print!("{}", pullsense::config::DEFAULT_CONFIG_TOML);
             Ok(0)
