@@ -14,6 +14,7 @@ pub mod oracle;
 pub mod planner;
 pub mod probe;
 pub mod render;
+pub mod replay;
 pub mod sim;
 pub mod survey;
 pub mod world;

@@ -4,8 +4,10 @@ use super::io::{load_world, write_text};
 use super::overrides::{FrictionArgs, PlanArgs};
 use clap::Args;
 use pullsense::config::Config;
-use pullsense::eval::{RunSettings, run_world};
-use pullsense::render::render_exploration;
+use pullsense::eval::{RunOutput, RunSettings, run_world, run_world_recorded};
+use pullsense::render::{PageConfig, render_exploration, render_replay};
+use pullsense::replay::{RecordConfig, Recording};
+use pullsense::world::World;
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -22,6 +24,10 @@ pub struct RunArgs {
     /// Draw the exploration as SVG.
     #[arg(long)]
     svg: Option<PathBuf>,
+    /// Write the replay page: one self-contained HTML file animating the run (the run is
+    /// recorded only when this is given).
+    #[arg(long, value_name = "FILE")]
+    html: Option<PathBuf>,
     /// Seed of the sensor noise.
     #[arg(long, default_value_t = 0)]
     seed: u64,
@@ -36,7 +42,53 @@ pub fn run(args: RunArgs, config: &Config) -> anyhow::Result<i32> {
         config: config.clone(),
         seed: args.seed,
     };
-    let out = run_world(&world, &settings);
+    let (out, recording) = if args.html.is_some() {
+        run_world_recorded(&world, &settings, &RecordConfig::default())
+    } else {
+        (run_world(&world, &settings), None)
+    };
+    report(&out);
+    let r = &out.record;
+    if let Some(path) = &args.json {
+        write_text(path, &format!("{}\n", serde_json::to_string(r)?))?;
+    }
+    if let (Some(path), Some(exp), Some(touch)) = (&args.svg, &out.exploration, &out.touch) {
+        write_text(path, &render_exploration(&world, touch, exp, r))?;
+        println!("  wrote {}", path.display());
+    }
+    if let Some(path) = &args.html {
+        write_page(path, &world, &out, recording.as_ref())?;
+    }
+    Ok(if r.status == "error" { 1 } else { 0 })
+}
+
+/// Write the replay page of a recorded run (a run that errored before exploring has none).
+pub fn write_page(
+    path: &std::path::Path,
+    world: &World,
+    out: &RunOutput,
+    recording: Option<&Recording>,
+) -> anyhow::Result<()> {
+    let (Some(exp), Some(touch), Some(rec)) = (&out.exploration, &out.touch, recording) else {
+        anyhow::bail!(
+            "{}: no replay page: the run ended before exploring ({})",
+            path.display(),
+            out.record.error.as_deref().unwrap_or("no recording")
+        );
+    };
+    let page = render_replay(world, touch, exp, &out.record, rec, &PageConfig::default());
+    write_text(path, &page)?;
+    println!(
+        "  wrote {} ({:.2} MB, {} frames recorded)",
+        path.display(),
+        page.len() as f64 / 1e6,
+        rec.tape.frames.len()
+    );
+    Ok(())
+}
+
+/// Print a run's figures.
+pub fn report(out: &RunOutput) {
     let r = &out.record;
     println!(
         "{} [{}]: {} — coverage {:.3} of {:.3} m touchable ({:.3} m contour); shape error max {:.2} mm, mean {:.2} mm",
@@ -90,12 +142,4 @@ pub fn run(args: RunArgs, config: &Config) -> anyhow::Result<i32> {
         "  sim time {:.1} s, {} steps, wall {:.2} s",
         r.sim_time_s, r.steps, r.wall_time_s
     );
-    if let Some(path) = &args.json {
-        write_text(path, &format!("{}\n", serde_json::to_string(r)?))?;
-    }
-    if let (Some(path), Some(exp), Some(touch)) = (&args.svg, &out.exploration, &out.touch) {
-        write_text(path, &render_exploration(&world, touch, exp, r))?;
-        println!("  wrote {}", path.display());
-    }
-    Ok(if r.status == "error" { 1 } else { 0 })
 }

@@ -7,4 +7,4 @@ mod run;
 
 pub use metrics::{Metrics, score};
 pub use record::RunRecord;
-pub use run::{Backend, RunOutput, RunSettings, Strategy, run_world};
+pub use run::{Backend, RunOutput, RunSettings, Strategy, run_world, run_world_recorded};

@@ -6,10 +6,12 @@ use crate::ideal::IdealProbe;
 use crate::oracle::{Touchability, touchability};
 use crate::planner::explore::{Exploration, Status, explore};
 use crate::planner::naive::explore_naive;
-use crate::probe::{Probe, Sensors};
+use crate::probe::{ArmGeometry, Probe, Sensors};
+use crate::replay::{RecordConfig, Recorder, Recording, Tape, watch_rig};
 use crate::sim::Rig;
 use crate::world::World;
 use serde::{Deserialize, Serialize};
+use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
 /// Which probe the planner drives.
@@ -112,6 +114,35 @@ fn finite(s: &Sensors) -> bool {
 
 /// Run the planner on `world`; failures become a record with their status, never a panic.
 pub fn run_world(world: &World, settings: &RunSettings) -> RunOutput {
+    run(world, settings, None).0
+}
+
+/// [`run_world`], recorded for a replay page: the planner drives a [`Recorder`] around the
+/// backend (and the rig's steps are watched). The record is the one [`run_world`] gives.
+pub fn run_world_recorded(
+    world: &World,
+    settings: &RunSettings,
+    rec: &RecordConfig,
+) -> (RunOutput, Option<Recording>) {
+    let tape = Arc::new(Mutex::new(Tape::new(*rec)));
+    let (out, arm) = run(world, settings, Some(&tape));
+    let tape = Arc::try_unwrap(tape)
+        .map(|m| m.into_inner().unwrap_or_else(|p| p.into_inner()))
+        .unwrap_or_else(|shared| shared.lock().unwrap_or_else(|p| p.into_inner()).clone());
+    let recording = arm.map(|arm| Recording {
+        arm,
+        tape,
+        slip_threshold_mps: settings.config.rig.slip_threshold_mps,
+    });
+    (out, recording)
+}
+
+/// The run, and the arm it drove (when a backend was built).
+fn run(
+    world: &World,
+    settings: &RunSettings,
+    tape: Option<&Arc<Mutex<Tape>>>,
+) -> (RunOutput, Option<ArmGeometry>) {
     let t0 = Instant::now();
     let cfg = &settings.config;
     let mut rig_cfg = cfg.rig.clone();
@@ -148,17 +179,25 @@ pub fn run_world(world: &World, settings: &RunSettings) -> RunOutput {
         wall_time_s: 0.0,
     };
     let lids: Vec<_> = world.lids().iter().map(|&l| world.lid_points(l)).collect();
-    let plan = |probe: &mut dyn Probe| match settings.strategy {
+    let strategy = |probe: &mut dyn Probe| match settings.strategy {
         Strategy::Pulling => explore(probe, &lids, world.eps(), &cfg.planner),
         Strategy::Naive => {
             explore_naive(probe, &lids, world.eps(), cfg.planner.approach_clearance_m)
         }
     };
+    let plan = |probe: &mut dyn Probe| match tape {
+        Some(tape) => strategy(&mut Recorder::new(probe, tape.clone())),
+        None => strategy(probe),
+    };
     let result =
         std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match settings.backend {
             Backend::Physics => {
                 let mut rig = Rig::new(world, &rig_cfg).map_err(|e| e.to_string())?;
+                if let Some(tape) = tape {
+                    rig.set_step_observer(Some(watch_rig(tape.clone())));
+                }
                 let exp = plan(&mut rig);
+                rig.set_step_observer(None);
                 let ok = finite(Probe::sensors(&rig));
                 Ok((
                     exp,
@@ -196,11 +235,12 @@ pub fn run_world(world: &World, settings: &RunSettings) -> RunOutput {
         Err(e) => {
             record.error = Some(e);
             record.wall_time_s = t0.elapsed().as_secs_f64();
-            return RunOutput {
+            let out = RunOutput {
                 record,
                 exploration: None,
                 touch: None,
             };
+            return (out, None);
         }
     };
     let shape = crate::geometry::ProbeShape {
@@ -233,9 +273,10 @@ pub fn run_world(world: &World, settings: &RunSettings) -> RunOutput {
     record.sim_time_s = sim_time;
     record.steps = steps;
     record.wall_time_s = t0.elapsed().as_secs_f64();
-    RunOutput {
+    let out = RunOutput {
         record,
         exploration: Some(exp),
         touch: Some(touch),
-    }
+    };
+    (out, Some(arm))
 }

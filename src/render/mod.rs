@@ -1,15 +1,19 @@
 //! Pictures: a small SVG canvas in world coordinates and the world view drawn on it.
 //!
-//! Rendering returns SVG text; the CLI writes it to a file.
+//! Rendering returns SVG (or, for a replay page, HTML) text; the CLI writes it to a file.
 
 mod arm_view;
 mod exploration_view;
+mod replay_data;
+mod replay_page;
 mod svg;
 mod sweep_plot;
 mod world_view;
 
 pub use arm_view::render_arm;
 pub use exploration_view::render_exploration;
+pub use replay_data::{PageConfig, page_data, thin};
+pub use replay_page::render_replay;
 pub use svg::{Style, SvgCanvas};
 pub use sweep_plot::render_sweep;
 pub use world_view::{WorldPalette, draw_world, legend, render_world};

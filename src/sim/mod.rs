@@ -19,5 +19,5 @@ pub use friction::StickSlipFriction;
 pub use friction_lab::{FrictionLab, LabDrive, LabSample};
 pub use instruments::Instruments;
 pub use layout::arm_layout;
-pub use rig::{Rig, RigContact, RigError};
+pub use rig::{Rig, RigContact, RigError, StepObserver};
 pub use scene::Scene;

@@ -58,7 +58,13 @@ pub struct RigContact {
     pub face: Face,
     /// Tangential slip speed at the point, m/s.
     pub slip_mps: f64,
+    /// Friction force along the contact tangent `perp(n)`, newtons (signed).
+    pub tangential_force_n: f64,
 }
+
+/// A callback the rig calls after every physics step with itself (for recording a run; the
+/// planner never sees it). See [`Rig::set_step_observer`].
+pub type StepObserver = Box<dyn FnMut(&Rig) + Send>;
 
 /// The physics rig: a planar three-joint arm whose last link is a thin capsule probe, on a static
 /// environment built from a [`World`], driven only by joint torques.
@@ -77,6 +83,7 @@ pub struct Rig {
     torques: [f64; 3],
     postures: Vec<[f64; 3]>,
     solid: Vec<Vec2>,
+    observer: Option<StepObserver>,
 }
 
 impl Rig {
@@ -120,6 +127,7 @@ impl Rig {
             torques: [0.0; 3],
             postures: Vec::new(),
             solid: world.solid().to_vec(),
+            observer: None,
         };
         rig.read_sensors();
         Ok(rig)
@@ -158,6 +166,12 @@ impl Rig {
         };
         self.read_sensors();
         Ok(())
+    }
+
+    /// Call `observer` after every step from now on (`None`: stop). It reads the rig and cannot
+    /// change it; a rig without one pays a single branch per step.
+    pub fn set_step_observer(&mut self, observer: Option<StepObserver>) {
+        self.observer = observer;
     }
 
     /// The rapier scene, for stepping it bare (benchmarks).
@@ -260,6 +274,10 @@ impl Rig {
             approach: self.approach,
         };
         self.inst.observe(&obs);
+        if let Some(mut watch) = self.observer.take() {
+            watch(self);
+            self.observer = Some(watch);
+        }
         &self.sensors
     }
 
@@ -331,6 +349,7 @@ impl Rig {
                         s_m: s,
                         face,
                         slip_mps: slip,
+                        tangential_force_n: timp / dt * if probe_is_2 { 1.0 } else { -1.0 },
                     });
                 }
             }
