@@ -5,14 +5,20 @@
 //! resume). Runs are independent and each is deterministic, so the records do not depend on the
 //! thread count (wall time aside).
 
+mod compare;
 mod job;
+mod paired;
 mod runner;
 mod spec;
 mod stats;
 mod summary;
 mod sweep;
 
+pub use compare::{
+    CompareConfig, Comparison, Figure, FigureVerdict, Flip, SuccessVerdict, compare,
+};
 pub use job::{BatchJob, BatchRecord};
+pub use paired::{Interval, binomial_half_cdf, mcnemar_exact, paired_bootstrap};
 pub use runner::run_batch;
 pub use spec::{RandomSpec, random_worlds};
 pub use stats::{percentile, round_sig, wilson_interval};

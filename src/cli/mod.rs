@@ -4,9 +4,12 @@
 //! impossible parameter). Errors print as one line on stderr.
 
 mod batch_cmd;
+mod compare_cmd;
 mod io;
 mod overrides;
+mod replay_cmd;
 mod results_file;
+mod results_read;
 mod rig_cmd;
 mod run_cmd;
 mod sweep_cmd;
@@ -38,8 +41,12 @@ enum Command {
     Run(run_cmd::RunArgs),
     /// Run many worlds in parallel and summarise: success rate, coverage, errors, friction events.
     Batch(batch_cmd::BatchArgs),
+    /// Re-run one record of a results file, check it reproduces, and write its replay page.
+    Replay(replay_cmd::ReplayArgs),
     /// Sweep friction × reference torque over worlds: CSV, plot, and the recommended tau0 band.
     Sweep(sweep_cmd::SweepArgs),
+    /// Judge a change: pair two batches' runs by world and test whether NEW is worse.
+    Compare(compare_cmd::CompareArgs),
     /// Look at the physics rig on a world.
     #[command(subcommand)]
     Rig(rig_cmd::RigCommand),
@@ -81,6 +88,8 @@ fn run(cli: Cli) -> anyhow::Result<i32> {
         Command::Run(args) => run_cmd::run(args, &config),
         Command::Batch(args) => batch_cmd::run(args, &config),
         Command::Sweep(args) => sweep_cmd::run(args, &config),
+        Command::Replay(args) => replay_cmd::run(args, &config),
+        Command::Compare(args) => compare_cmd::run(args, &config),
         Command::Config => {
             print!("{}", pullsense::config::DEFAULT_CONFIG_TOML);
             Ok(0)
