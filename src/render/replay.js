@@ -46,7 +46,7 @@
   // ---- the scene ----
   var scene = document.getElementById('scene');
   var dyn = document.getElementById('dyn');
-  var fullBox = scene.getAttribute('viewBox');
+  var fullBox = scene.getAttribute('viewBox'), fullH = scene.getAttribute('height');
   var gAreas = el('g', {}, dyn), gW1 = el('g', {}, dyn), gW2 = el('g', {}, dyn), gW3 = el('g', {}, dyn);
   var path = el('polyline', { fill: 'none', stroke: '#8fb3c8', 'stroke-width': 1.2 }, dyn);
   var gArm = el('g', {}, dyn);
@@ -89,7 +89,7 @@
   panels.forEach(function (name, p) {
     var y0 = panelY(p);
     el('rect', { x: padL, y: y0, width: PW - padL - padR, height: panelH, fill: 'none', stroke: '#bbb' }, plots);
-    var t = el('text', { x: 4, y: y0 + 12, 'font-size': 11, fill: '#333' }, plots);
+    var t = el('text', { x: padL + 4, y: y0 + 12, 'font-size': 11, fill: '#333' }, plots);
     t.textContent = name;
   });
   // A series drawn as its min/max per pixel column.
@@ -109,10 +109,13 @@
     if (s.length) { el('polyline', { points: s.join(' '), fill: 'none', stroke: colour, 'stroke-width': 1 }, plots); }
     return yv;
   }
+  // The 0.5%..99.5% range of the values (0 included): rare impact spikes are clipped.
   function range(arrs) {
-    var lo = 0, hi = 0;
-    arrs.forEach(function (a) { a.forEach(function (v) { if (v !== null) { lo = Math.min(lo, v); hi = Math.max(hi, v); } }); });
-    return [lo, hi];
+    var all = [0];
+    arrs.forEach(function (a) { a.forEach(function (v) { if (v !== null) { all.push(v); } }); });
+    all.sort(function (a, b) { return a - b; });
+    var q = function (f) { return all[Math.floor(f * (all.length - 1))]; };
+    return [Math.min(0, q(0.005)), Math.max(0, q(0.995))];
   }
   function axisLabels(p, lo, hi, unit) {
     var y0 = panelY(p);
@@ -147,6 +150,8 @@
   if (lastCol !== null) { flush(lastCol + 1); }
   series(2, F.slip, '#444', 0, slipHi);
   axisLabels(2, 0, slipHi, '');
+  var sk = el('text', { x: PW - padR - 4, y: panelY(2) + 12, 'font-size': 10, 'text-anchor': 'end', fill: '#555' }, plots);
+  sk.textContent = D.truth ? 'shaded: tip sticks (green) / slips (red); dashed: slip threshold' : 'tip speed from the joint sensors';
   var yThr = panelY(2) + panelH - D.slip_threshold_mmps / slipHi * panelH;
   el('line', { x1: padL, x2: PW - padR, y1: yThr, y2: yThr, stroke: '#999', 'stroke-dasharray': '3 3' }, plots);
   // Primitives as coloured bars; trace ends and friction events as marks.
@@ -273,8 +278,10 @@
       var z = D.zoom, pad = 0.25 * Math.max(z[2] - z[0], z[3] - z[1]);
       var x0 = X(z[0] - pad), x1 = X(z[2] + pad), y0 = Y(z[3] + pad), y1 = Y(z[1] - pad);
       scene.setAttribute('viewBox', x0 + ' ' + y0 + ' ' + (x1 - x0) + ' ' + (y1 - y0));
+      scene.setAttribute('height', fmt(D.size[0] * (y1 - y0) / (x1 - x0), 0));
     } else {
       scene.setAttribute('viewBox', fullBox);
+      scene.setAttribute('height', fullH);
     }
     this.textContent = zoomed ? 'show the whole arm' : 'zoom to the unknown area';
   });
