@@ -57,7 +57,7 @@ pub fn render_replay(
             hi = hi.sup(p);
         }
     }
-    let m = record.metrics.clone();
+    let m = record.metrics;
     let caption = format!(
         "{} [{} {}] {} — coverage {:.3}, shape error max {:.2} mm, pushing slide {:.2} mm, {} jams, {} stick-slip, {} insertions, {} traces, {} areas, sim {:.1} s, mu_s {} mu_k {} tau0 {} N·m, seed {}",
         record.world,
