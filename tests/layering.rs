@@ -420,6 +420,9 @@ fn config_gathers_the_layers_settings_and_calls_nothing() {
             "geometry",
             "sim",
             "planner::PlannerConfig",
+            "planner::PassFamily",
+            "planner::Fallback",
+            "planner::AreaOrder",
             "oracle::OracleConfig",
         ],
     );

@@ -8,8 +8,10 @@
 //! merge back into the one batch's (`merge.rs`) or are refused.
 
 mod ablation;
+mod compare;
 mod job;
 mod merge;
+mod paired;
 mod runner;
 mod shard;
 mod spec;
@@ -19,8 +21,12 @@ mod sweep;
 mod tag;
 
 pub use ablation::{AblationRow, Variant, ablation_rows, same_result, variants};
+pub use compare::{
+    CompareConfig, Comparison, Figure, FigureVerdict, Flip, SuccessVerdict, compare,
+};
 pub use job::{BatchJob, BatchRecord};
 pub use merge::{MergeError, ShardFile, merge_shards};
+pub use paired::{Interval, binomial_half_cdf, mcnemar_exact, paired_bootstrap};
 pub use runner::run_batch;
 pub use shard::{Shard, SlurmArrayEnv};
 pub use spec::{RandomSpec, random_worlds};

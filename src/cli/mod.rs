@@ -5,10 +5,13 @@
 
 mod ablate_cmd;
 mod batch_cmd;
+mod compare_cmd;
 mod io;
 mod merge_cmd;
 mod overrides;
+mod replay_cmd;
 mod results_file;
+mod results_read;
 mod rig_cmd;
 mod run_cmd;
 mod shard_flag;
@@ -41,12 +44,16 @@ enum Command {
     Run(run_cmd::RunArgs),
     /// Run many worlds in parallel and summarise: success rate, coverage, errors, friction events.
     Batch(batch_cmd::BatchArgs),
+    /// Re-run one record of a results file, check it reproduces, and write its replay page.
+    Replay(replay_cmd::ReplayArgs),
     /// Sweep friction × reference torque over worlds: CSV, plot, and the recommended tau0 band.
     Sweep(sweep_cmd::SweepArgs),
     /// Leave each named planner rule out in turn and compare with the full planner.
     Ablate(ablate_cmd::AblateArgs),
     /// Merge the results files of a sharded batch or sweep (`--shard`) into one, in index order.
     Merge(merge_cmd::MergeArgs),
+    /// Judge a change: pair two batches' runs by world and test whether NEW is worse.
+    Compare(compare_cmd::CompareArgs),
     /// Look at the physics rig on a world.
     #[command(subcommand)]
     Rig(rig_cmd::RigCommand),
@@ -90,6 +97,8 @@ fn run(cli: Cli) -> anyhow::Result<i32> {
         Command::Sweep(args) => sweep_cmd::run(args, &config),
         Command::Ablate(args) => ablate_cmd::run(args, &config),
         Command::Merge(args) => merge_cmd::run(args, &config),
+        Command::Replay(args) => replay_cmd::run(args, &config),
+        Command::Compare(args) => compare_cmd::run(args, &config),
         Command::Config => {
             print!("{}", pullsense::config::DEFAULT_CONFIG_TOML);
             Ok(0)

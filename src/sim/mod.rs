@@ -21,5 +21,5 @@ pub use friction_lab::{FrictionLab, LabDrive, LabSample};
 pub use instruments::Instruments;
 pub use layout::arm_layout;
 pub use probe_config::ProbeConfig;
-pub use rig::{Rig, RigContact, RigError};
+pub use rig::{Rig, RigContact, RigError, StepObserver};
 pub use scene::Scene;
