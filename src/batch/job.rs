@@ -33,6 +33,22 @@ impl BatchJob {
             })
             .collect()
     }
+
+    /// Every world under every settings in `grid`: the `g`-th settings' run of world `w` has
+    /// index `g · worlds.len() + w` (the layout sweeps and ablations read their rows from).
+    pub fn for_grid(grid: &[RunSettings], worlds: &[Arc<World>]) -> Vec<BatchJob> {
+        let n = worlds.len() as u64;
+        grid.iter()
+            .enumerate()
+            .flat_map(|(g, settings)| {
+                worlds.iter().enumerate().map(move |(w, world)| BatchJob {
+                    index: g as u64 * n + w as u64,
+                    world: world.clone(),
+                    settings: settings.clone(),
+                })
+            })
+            .collect()
+    }
 }
 
 /// One line of a batch file: the `pullsense run --json` record plus its `index` and the batch's

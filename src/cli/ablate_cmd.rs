@@ -3,7 +3,7 @@
 
 use super::batch_cmd::{Execution, execute, report_failures};
 use super::io::write_text;
-use super::overrides::{FrictionArgs, PlanArgs, ResumeArgs};
+use super::overrides::{ResumeArgs, RunsArgs};
 use super::world_spec;
 use anyhow::Context;
 use clap::Args;
@@ -15,19 +15,8 @@ use std::sync::Arc;
 
 #[derive(Debug, Args)]
 pub struct AblateArgs {
-    /// Worlds: files, globs, directories, or random:N[:family][@seed].
-    #[arg(long, num_args = 1.., required = true, value_name = "SPEC")]
-    worlds: Vec<String>,
     #[command(flatten)]
-    plan: PlanArgs,
-    #[command(flatten)]
-    friction: FrictionArgs,
-    /// Worker threads (each run is single-threaded); default: all cores.
-    #[arg(long, default_value_t = 0)]
-    threads: usize,
-    /// Seed of the sensor noise (the same for every run).
-    #[arg(long, default_value_t = 0)]
-    seed: u64,
+    runs: RunsArgs,
     /// The table as CSV; the runs go to OUT with the extension `.runs.jsonl` (resumable).
     #[arg(long, value_name = "FILE")]
     out: PathBuf,
@@ -36,45 +25,41 @@ pub struct AblateArgs {
 }
 
 pub fn run(args: AblateArgs, config: &Config) -> anyhow::Result<i32> {
-    let config = args.friction.apply(config)?;
-    let worlds: Vec<Arc<_>> = world_spec::expand(&args.worlds)?
+    let config = args.runs.friction.apply(config)?;
+    let worlds: Vec<Arc<_>> = world_spec::expand(&args.runs.worlds)?
         .into_iter()
         .map(Arc::new)
         .collect();
     let n = worlds.len() as u64;
     let variants = variants(&config.planner);
-    let mut jobs = Vec::with_capacity(variants.len() * worlds.len());
-    for (v, variant) in variants.iter().enumerate() {
-        let mut c = config.clone();
-        c.planner = variant.config.clone();
-        let settings = RunSettings {
-            backend: args.plan.backend,
-            strategy: args.plan.strategy,
-            config: c,
-            seed: args.seed,
-        };
-        for (w, world) in worlds.iter().enumerate() {
-            jobs.push(BatchJob {
-                index: v as u64 * n + w as u64,
-                world: world.clone(),
-                settings: settings.clone(),
-            });
-        }
-    }
+    let grid: Vec<RunSettings> = variants
+        .iter()
+        .map(|variant| {
+            let mut c = config.clone();
+            c.planner = variant.config.clone();
+            RunSettings {
+                backend: args.runs.plan.backend,
+                strategy: args.runs.plan.strategy,
+                config: c,
+                seed: args.runs.seed,
+            }
+        })
+        .collect();
+    let jobs = BatchJob::for_grid(&grid, &worlds);
     let runs_path = args.out.with_extension("runs.jsonl");
     println!(
         "ablate: {} variants × {} worlds = {} runs ({} backend, {} strategy); runs → {}",
         variants.len(),
         n,
         jobs.len(),
-        args.plan.backend.name(),
-        args.plan.strategy.name(),
+        args.runs.plan.backend.name(),
+        args.runs.plan.strategy.name(),
         runs_path.display()
     );
     let t0 = std::time::Instant::now();
     let records = execute(Execution {
         jobs: &jobs,
-        threads: args.threads,
+        threads: args.runs.threads,
         out: &runs_path,
         existing: args.resume.existing(),
     })?;

@@ -1,6 +1,6 @@
 //! `pullsense batch`: many worlds in parallel, one JSON line per finished run, then a summary.
 
-use super::overrides::{FrictionArgs, PlanArgs, ResumeArgs};
+use super::overrides::{ResumeArgs, RunsArgs};
 use super::results_file::{Existing, ResultsFile};
 use super::shard_flag::ShardFlag;
 use super::world_spec;
@@ -15,20 +15,8 @@ use std::sync::{Arc, Mutex};
 
 #[derive(Debug, Args)]
 pub struct BatchArgs {
-    /// Worlds: files, globs, directories, or random:N[:family][@seed] (N generated worlds, seeds
-    /// seed..seed+N, family pits|undercut|mixed, default mixed@0).
-    #[arg(long, num_args = 1.., required = true, value_name = "SPEC")]
-    worlds: Vec<String>,
     #[command(flatten)]
-    plan: PlanArgs,
-    #[command(flatten)]
-    friction: FrictionArgs,
-    /// Worker threads (each run is single-threaded); default: all cores.
-    #[arg(long, default_value_t = 0)]
-    threads: usize,
-    /// Seed of the sensor noise (the same for every run).
-    #[arg(long, default_value_t = 0)]
-    seed: u64,
+    runs: RunsArgs,
     /// Results file: one run record per line (JSON), flushed as each run finishes.
     #[arg(long, value_name = "FILE")]
     out: PathBuf,
@@ -151,13 +139,13 @@ pub fn report_failures(records: &[BatchRecord]) -> bool {
 }
 
 pub fn run(args: BatchArgs, config: &Config) -> anyhow::Result<i32> {
-    let config = args.friction.apply(config)?;
-    let worlds = world_spec::expand(&args.worlds)?;
+    let config = args.runs.friction.apply(config)?;
+    let worlds = world_spec::expand(&args.runs.worlds)?;
     let settings = RunSettings {
-        backend: args.plan.backend,
-        strategy: args.plan.strategy,
+        backend: args.runs.plan.backend,
+        strategy: args.runs.plan.strategy,
         config: config.clone(),
-        seed: args.seed,
+        seed: args.runs.seed,
     };
     let shard = args.shard.resolve()?;
     let jobs = BatchJob::for_worlds(worlds.into_iter().map(Arc::new), &settings);
@@ -166,7 +154,7 @@ pub fn run(args: BatchArgs, config: &Config) -> anyhow::Result<i32> {
     let records = execute(
         Execution {
             jobs: &jobs,
-            threads: args.threads,
+            threads: args.runs.threads,
             out: &args.out,
             existing,
         }
@@ -182,8 +170,8 @@ pub fn run(args: BatchArgs, config: &Config) -> anyhow::Result<i32> {
     println!(
         "batch: {} runs{of_shard}, {} backend, {} strategy, mu_s {} mu_k {} tau0 {} N·m → {}",
         runs.len(),
-        args.plan.backend.name(),
-        args.plan.strategy.name(),
+        args.runs.plan.backend.name(),
+        args.runs.plan.strategy.name(),
         config.rig.mu_s,
         config.rig.mu_k,
         config.rig.tau0_nm,
@@ -202,10 +190,10 @@ pub fn run(args: BatchArgs, config: &Config) -> anyhow::Result<i32> {
     println!(
         "  {:.1} s wall for this invocation on {} threads",
         t0.elapsed().as_secs_f64(),
-        if args.threads == 0 {
+        if args.runs.threads == 0 {
             rayon::current_num_threads()
         } else {
-            args.threads
+            args.runs.threads
         }
     );
     Ok(if report_failures(&records) { 1 } else { 0 })

@@ -6,6 +6,26 @@ use clap::Args;
 use pullsense::config::Config;
 use pullsense::eval::{Backend, Strategy};
 
+/// The runs of `batch` and `ablate`: which worlds, what drives them, at which friction and
+/// torque, how many at once, with which noise seed.
+#[derive(Debug, Args)]
+pub struct RunsArgs {
+    /// Worlds: files, globs, directories, or random:N[:family][@seed] (N generated worlds, seeds
+    /// seed..seed+N, family pits|undercut|mixed, default mixed@0).
+    #[arg(long, num_args = 1.., required = true, value_name = "SPEC")]
+    pub worlds: Vec<String>,
+    #[command(flatten)]
+    pub plan: PlanArgs,
+    #[command(flatten)]
+    pub friction: FrictionArgs,
+    /// Worker threads (each run is single-threaded); default: all cores.
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+    /// Seed of the sensor noise (the same for every run).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+}
+
 /// `--backend`, `--strategy`: what drives the runs of `run` and `batch`.
 #[derive(Debug, Clone, Args)]
 pub struct PlanArgs {

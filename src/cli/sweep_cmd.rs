@@ -145,24 +145,20 @@ pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
         .map(Arc::new)
         .collect();
     let n = worlds.len() as u64;
-    let mut jobs = Vec::with_capacity(points.len() * worlds.len());
-    for (p, g) in points.iter().enumerate() {
-        let mut c = config.clone();
-        set(&mut c, Some(g.mu_s), Some(g.mu_k), Some(g.tau0));
-        let settings = RunSettings {
-            backend: args.backend,
-            strategy: g.strategy,
-            config: c,
-            seed: args.seed,
-        };
-        for (w, world) in worlds.iter().enumerate() {
-            jobs.push(BatchJob {
-                index: p as u64 * n + w as u64,
-                world: world.clone(),
-                settings: settings.clone(),
-            });
-        }
-    }
+    let grid_settings: Vec<RunSettings> = points
+        .iter()
+        .map(|g| {
+            let mut c = config.clone();
+            set(&mut c, Some(g.mu_s), Some(g.mu_k), Some(g.tau0));
+            RunSettings {
+                backend: args.backend,
+                strategy: g.strategy,
+                config: c,
+                seed: args.seed,
+            }
+        })
+        .collect();
+    let jobs = BatchJob::for_grid(&grid_settings, &worlds);
     let shard = args.shard.resolve()?;
     let t0 = std::time::Instant::now();
     let head = format!(
