@@ -91,3 +91,35 @@ fn undercut_worlds_hide_surface_and_mixed_often_does() {
     assert!(hi > 3.0 * lo);
     assert!(mixed.rows.iter().any(|r| r.lids >= 2));
 }
+
+#[test]
+fn the_held_out_families_generate_valid_slots_and_shelves() {
+    use pullsense::world::{Family, World, generate};
+    let mut straight = 0;
+    let mut shelves_with_undercut = 0;
+    for seed in 0..60 {
+        let slot = generate(seed, Family::Slots);
+        let w = World::from_file(&slot).unwrap();
+        assert_eq!(w.lids().len(), 1, "seed {seed}");
+        let desc = slot.description.clone().unwrap();
+        assert!(desc.contains("slot"), "{desc}");
+        straight += desc.contains("slanted") as usize;
+        // Narrow: the lid (the slot's opening) is at most 0.03 m / cos(45°) wide.
+        let (a, b) = w.lid_points(w.lids()[0]);
+        assert!(
+            (b - a).norm() <= 0.03 / std::f64::consts::FRAC_1_SQRT_2 + 1e-6,
+            "seed {seed}"
+        );
+        let shelf = generate(seed, Family::Shelves);
+        let desc = shelf.description.clone().unwrap();
+        assert!(
+            desc.contains("ledge(s)") && !desc.contains("0 ledge(s) and 0 shelf(s)"),
+            "{desc}"
+        );
+        shelves_with_undercut += !desc.contains("and 0 shelf(s)") as usize;
+        World::from_file(&shelf).unwrap();
+    }
+    // Both slot kinds and plenty of overhanging shelves occur.
+    assert!((10..50).contains(&straight), "{straight}");
+    assert!(shelves_with_undercut >= 20, "{shelves_with_undercut}");
+}

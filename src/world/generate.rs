@@ -1,4 +1,5 @@
-//! Seeded random concave worlds (`pits`, `undercut`, `mixed`), byte-identical on every machine.
+//! Seeded random concave worlds (`pits`, `undercut`, `mixed`, and the held-out `slots` and
+//! `shelves`), byte-identical on every machine.
 //!
 //! Randomness comes from `ChaCha8Rng` seeded with the world seed; trigonometry goes through the
 //! pure-Rust `libm`, and coordinates are rounded to 1 µm, so a seed and family give the same
@@ -13,6 +14,13 @@
 //!   at the bottom of a shaft (0.02–0.1 m deep), or a bent slot (0.014–0.04 m wide, bent 60–110°
 //!   to a blind end); opening 0.03–0.3 m, depth 0.04–0.22 m.
 //! - `mixed`: each seed picks `pits` or `undercut` with equal probability.
+//! - `slots` (held out: no planner rule was tuned on it): a narrow straight slot (0.012–0.03 m
+//!   wide, 0.04–0.15 m long, tilted up to ±45° from vertical, 50%) or a slot bent 30–120° to a
+//!   blind end (tilted up to ±40°).
+//! - `shelves` (held out): a pit 0.1–0.3 m wide and 0.06–0.2 m deep whose walls carry 0–2
+//!   features each, at least 0.03 m apart in depth: ledges (the wall steps 0.01–0.04 m inwards)
+//!   and shelves (a plate 0.008–0.02 m thick sticking 0.01–0.04 m into the pit, with an
+//!   undercut beneath it); at least one feature per world.
 
 use super::{DEFAULT_EPS, World, WorldFile};
 use crate::geometry::{Vec2, v2};
@@ -32,6 +40,10 @@ pub enum Family {
     /// Either, chosen per seed.
     #[default]
     Mixed,
+    /// Narrow slanted and bent slots (held out from the planner's development).
+    Slots,
+    /// Pits with ledges and overhanging shelves on their walls (held out).
+    Shelves,
 }
 
 impl Family {
@@ -41,6 +53,8 @@ impl Family {
             Family::Pits => "pits",
             Family::Undercut => "undercut",
             Family::Mixed => "mixed",
+            Family::Slots => "slots",
+            Family::Shelves => "shelves",
         }
     }
 }
@@ -52,8 +66,10 @@ impl std::str::FromStr for Family {
             "pits" => Ok(Family::Pits),
             "undercut" => Ok(Family::Undercut),
             "mixed" => Ok(Family::Mixed),
+            "slots" => Ok(Family::Slots),
+            "shelves" => Ok(Family::Shelves),
             _ => Err(format!(
-                "unknown family `{s}` (expected pits, undercut or mixed)"
+                "unknown family `{s}` (expected pits, undercut, mixed, slots or shelves)"
             )),
         }
     }
@@ -77,7 +93,9 @@ pub fn generate(seed: u64, family: Family) -> WorldFile {
         };
         let (surface, kind) = match fam {
             Family::Pits => pits(&mut rng),
-            _ => undercut(&mut rng),
+            Family::Slots => slots(&mut rng),
+            Family::Shelves => shelves(&mut rng),
+            Family::Undercut | Family::Mixed => undercut(&mut rng),
         };
         let file = WorldFile {
             format: 1,
@@ -266,11 +284,29 @@ fn side_pocket(rng: &mut ChaCha8Rng) -> (Vec<Vec2>, &'static str) {
     (pts, "shaft with a side pocket")
 }
 
+/// The ranges of a bent slot.
+struct SlotRanges {
+    width_m: (f64, f64),
+    tilt_deg: f64,
+    bend_deg: (f64, f64),
+}
+
 /// Surface from `(0, 0)` to `(w, 0)` of a slot that bends sideways to a blind end.
 fn bent_slot(rng: &mut ChaCha8Rng) -> (Vec<Vec2>, &'static str) {
-    let ws = range(rng, 0.014, 0.04);
-    let tilt = range(rng, -30.0, 30.0).to_radians();
-    let bend = range(rng, 60.0, 110.0).to_radians();
+    bent_slot_in(
+        rng,
+        &SlotRanges {
+            width_m: (0.014, 0.04),
+            tilt_deg: 30.0,
+            bend_deg: (60.0, 110.0),
+        },
+    )
+}
+
+fn bent_slot_in(rng: &mut ChaCha8Rng, r: &SlotRanges) -> (Vec<Vec2>, &'static str) {
+    let ws = range(rng, r.width_m.0, r.width_m.1);
+    let tilt = range(rng, -r.tilt_deg, r.tilt_deg).to_radians();
+    let bend = range(rng, r.bend_deg.0, r.bend_deg.1).to_radians();
     let miter = 0.5 * ws * libm::tan(0.5 * bend);
     let l1 = range(rng, 0.05, 0.15).max(2.0 * miter + 0.02);
     let l2 = range(rng, 0.03, 0.1).max(2.0 * miter + 0.02);
@@ -313,13 +349,118 @@ fn bent_slot(rng: &mut ChaCha8Rng) -> (Vec<Vec2>, &'static str) {
     (out, "slot bent to a blind end")
 }
 
+/// A `slots` world: shoulders, and a straight slanted slot or a bent slot between them.
+fn slots(rng: &mut ChaCha8Rng) -> (Vec<Vec2>, String) {
+    let (sl, dl) = shoulder(rng);
+    let (sr, dr) = shoulder(rng);
+    let (inner, kind) = if rng.random_bool(0.5) {
+        straight_slot(rng)
+    } else {
+        bent_slot_in(
+            rng,
+            &SlotRanges {
+                width_m: (0.012, 0.03),
+                tilt_deg: 40.0,
+                bend_deg: (30.0, 120.0),
+            },
+        )
+    };
+    let w = inner.last().unwrap().x;
+    let mut pts = vec![v2(-sl, -dl)];
+    pts.extend(inner);
+    pts.push(v2(w + sr, -dr));
+    (pts, kind.to_string())
+}
+
+/// Surface from `(0, 0)` to `(w, 0)` of a straight slot with a square blind end, tilted from
+/// vertical.
+fn straight_slot(rng: &mut ChaCha8Rng) -> (Vec<Vec2>, &'static str) {
+    let ws = range(rng, 0.012, 0.03);
+    let tilt = range(rng, -45.0, 45.0).to_radians();
+    let len = range(rng, 0.04, 0.15);
+    let d = v2(libm::sin(tilt), -libm::cos(tilt));
+    // The slot's walls are the lines through (0, 0) and (w, 0) along `d`, `w = ws / cos(tilt)`.
+    let w = ws / libm::cos(tilt);
+    let a = v2(0.0, 0.0);
+    let b = v2(w, 0.0);
+    // The blind end: both walls run `len` along `d` from the middle of the opening.
+    let end = v2(0.5 * w, 0.0) + d * len;
+    let foot = |p: Vec2| p + d * (end - p).dot(&d);
+    (
+        vec![a, foot(a), foot(b), b],
+        "narrow slot slanted from vertical",
+    )
+}
+
+/// A `shelves` world: a pit whose walls carry ledges and overhanging shelves.
+fn shelves(rng: &mut ChaCha8Rng) -> (Vec<Vec2>, String) {
+    let w = range(rng, 0.1, 0.3);
+    let d = range(rng, 0.06, 0.2);
+    let (sl, dl) = shoulder(rng);
+    let (sr, dr) = shoulder(rng);
+    let mut counts = (rng.random_range(0..=2usize), rng.random_range(0..=2usize));
+    if counts == (0, 0) {
+        counts.0 = 1;
+    }
+    let mut kinds = (0usize, 0usize);
+    // One wall, walked downwards, with x measured into the pit from the wall's top.
+    let mut wall = |rng: &mut ChaCha8Rng, count: usize| -> (Vec<Vec2>, f64) {
+        let mut depths: Vec<f64> = Vec::new();
+        for _ in 0..count {
+            let y = range(rng, 0.15, 0.75) * d;
+            if depths.iter().all(|&z| (z - y).abs() >= 0.03) {
+                depths.push(y);
+            }
+        }
+        depths.sort_by(f64::total_cmp);
+        let mut x = 0.0;
+        let mut pts = Vec::new();
+        for y in depths {
+            let p = range(rng, 0.01, 0.04).min(0.15 * w);
+            pts.push(v2(x, -y));
+            if rng.random_bool(0.5) {
+                // A ledge: the wall steps inwards.
+                kinds.0 += 1;
+                x += p;
+                pts.push(v2(x, -y));
+            } else {
+                // A shelf: a plate out into the pit, the wall going on beneath it.
+                kinds.1 += 1;
+                let t = range(rng, 0.008, 0.02).min(0.5 * (d - y));
+                pts.push(v2(x + p, -y));
+                pts.push(v2(x + p, -y - t));
+                pts.push(v2(x, -y - t));
+            }
+        }
+        pts.push(v2(x, -d));
+        (pts, x)
+    };
+    let (left, _) = wall(rng, counts.0);
+    let (right, _) = wall(rng, counts.1);
+    let mut pts = vec![v2(-sl, -dl), v2(0.0, 0.0)];
+    pts.extend(left);
+    pts.extend(right.iter().rev().map(|p| v2(w - p.x, p.y)));
+    pts.push(v2(w, 0.0));
+    pts.push(v2(w + sr, -dr));
+    (
+        pts,
+        format!("pit with {} ledge(s) and {} shelf(s)", kinds.0, kinds.1),
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
     fn same_seed_same_bytes() {
-        for fam in [Family::Pits, Family::Undercut, Family::Mixed] {
+        for fam in [
+            Family::Pits,
+            Family::Undercut,
+            Family::Mixed,
+            Family::Slots,
+            Family::Shelves,
+        ] {
             let a = generate(7, fam).to_toml_string();
             let b = generate(7, fam).to_toml_string();
             assert_eq!(a, b);
