@@ -68,6 +68,8 @@ fn the_physics_page_works_in_headless_chromium() {
     ]);
     assert!(out.status.success(), "{}", text(&out.stderr));
     let html = std::fs::read_to_string(&page).unwrap();
+    // Each trace's end names the planner's case (v-groove is traced to both ends: Case 1).
+    assert!(html.contains("· Case 1"), "the page names no tracing case");
     // Self-contained: nothing to fetch.
     for banned in ["<script src", "<link", "@import", "url(", "https://"] {
         assert!(!html.contains(banned), "the page names {banned}");

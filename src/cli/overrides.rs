@@ -11,7 +11,7 @@ use pullsense::eval::{Backend, Strategy};
 #[derive(Debug, Args)]
 pub struct RunsArgs {
     /// Worlds: files, globs, directories, or random:N[:family][@seed] (N generated worlds, seeds
-    /// seed..seed+N, family pits|undercut|mixed, default mixed@0).
+    /// seed..seed+N, family pits|undercut|mixed|slots|shelves, default mixed@0).
     #[arg(long, num_args = 1.., required = true, value_name = "SPEC")]
     pub worlds: Vec<String>,
     #[command(flatten)]

@@ -23,7 +23,7 @@ pub enum WorldCommand {
         /// Seed.
         #[arg(long)]
         seed: u64,
-        /// Family: pits, undercut or mixed.
+        /// Family: pits, undercut, mixed, slots or shelves.
         #[arg(long, default_value = "mixed")]
         family: Family,
         /// Output file (standard output if absent).
@@ -58,7 +58,7 @@ pub enum WorldCommand {
         /// First seed.
         #[arg(long, default_value_t = 0)]
         seed: u64,
-        /// Family: pits, undercut or mixed.
+        /// Family: pits, undercut, mixed, slots or shelves.
         #[arg(long, default_value = "mixed")]
         family: Family,
         /// Worker threads (default: all cores).

@@ -157,6 +157,9 @@ pub struct Exploration {
     pub counters: PlannerCounters,
     /// The tracing cases.
     pub cases: CaseCounts,
+    /// The case of each tracing motion, in order (`None` for a trace from an area's end that
+    /// gained nothing, which the caller drops); empty for planners that do not classify.
+    pub trace_cases: Vec<Option<Case>>,
     /// Which rules entered or rescued the areas.
     pub found_by: FoundBy,
 }
@@ -174,6 +177,7 @@ impl Exploration {
             postures: Vec::new(),
             counters: PlannerCounters::default(),
             cases: CaseCounts::default(),
+            trace_cases: Vec::new(),
             found_by: FoundBy::default(),
         }
     }

@@ -289,7 +289,7 @@
     'Frames: ' + N + ' shown of ' + D.frames_recorded + ' recorded (' + (D.truth ? 'the rig\u2019s own state every step, kept every 0.02 s of simulated time, at every primitive\u2019s end and every event' : 'the sensor samples the planner saw') + '). ' +
     'When things were learned: a W1 point appears when the sensors first reported a contact within ' + fmt(0.5 * D.eps * 1000, 1) + ' mm of it; a registered area when the later of its ends was first sensed (the world\u2019s lids at 0); a W2 or W3 chord with its area, in the planner\u2019s order. A verdict may really come later (after the passes that failed), never earlier. ' +
     (D.unmatched ? D.unmatched + ' points had no sensed contact nearby and take the time before them. ' : '') +
-    'The planner\u2019s tracing case is not reported by the probe interface; the trace end is shown instead.';
+    'Each trace\u2019s end names the planner\u2019s tracing case (Cases 1, 2-1, 2-2, 2-3, 3, 4), from the run\u2019s exploration, in trace order.';
 
   // ---- start: #t=FRACTION seeks, #selftest checks the page in a headless browser ----
   var hash = window.location.hash || '';

@@ -2,6 +2,7 @@
 //! (columns of numbers rounded to what a picture can show).
 
 use crate::geometry::Vec2;
+use crate::planner::Case;
 use crate::probe::Face;
 use crate::replay::{Frame, Recording, Timed, Timeline};
 use serde_json::{Value, json};
@@ -78,12 +79,31 @@ fn chords(list: &[Timed]) -> Value {
     )
 }
 
+/// The paper's name of a tracing case.
+fn case_name(c: Case) -> &'static str {
+    match c {
+        Case::Reached => "1",
+        Case::JumpInside => "2-1",
+        Case::JumpOutside => "2-2",
+        Case::LeftFree => "2-3",
+        Case::Pushing => "3",
+        Case::Stalled => "4",
+    }
+}
+
 fn pt(p: Vec2) -> Value {
     json!([r(p.x, 5), r(p.y, 5)])
 }
 
 /// The frames, spans, events and timeline as the page's JSON value.
-pub fn page_data(rec: &Recording, tl: &Timeline, cfg: &PageConfig) -> Value {
+/// `trace_cases` names the planner's case for each tracing motion, in order; the page shows it
+/// with the trace's end.
+pub fn page_data(
+    rec: &Recording,
+    tl: &Timeline,
+    trace_cases: &[Option<Case>],
+    cfg: &PageConfig,
+) -> Value {
     let tape = &rec.tape;
     let ev_t: Vec<f64> = tape.events.iter().map(|e| e.t).collect();
     let keep = thin(&tape.frames, &ev_t, cfg.max_frames);
@@ -122,10 +142,23 @@ pub fn page_data(rec: &Recording, tl: &Timeline, cfg: &PageConfig) -> Value {
             .collect();
         contacts.push(c);
     }
+    let mut traces = trace_cases.iter();
     let spans: Vec<Value> = tape
         .spans
         .iter()
-        .map(|s| json!([r(s.t0, 3), r(s.t1, 3), s.kind, s.detail, s.end]))
+        .map(|s| {
+            let case = if s.kind == "trace" {
+                traces.next()
+            } else {
+                None
+            };
+            let end = match case {
+                Some(Some(c)) => format!("{} · Case {}", s.end, case_name(*c)),
+                Some(None) => format!("{} · nothing gained", s.end),
+                None => s.end.clone(),
+            };
+            json!([r(s.t0, 3), r(s.t1, 3), s.kind, s.detail, end])
+        })
         .collect();
     let events: Vec<Value> = tape
         .events

@@ -78,7 +78,7 @@ pub fn render_replay(
         record.tau0,
         record.seed
     );
-    let mut data = page_data(rec, &tl, cfg);
+    let mut data = page_data(rec, &tl, &exp.trace_cases, cfg);
     data["map"] = json!([ox, oy, cv.scale()]);
     data["size"] = json!([w, y.max(h - 10.0)]);
     data["zoom"] = json!([lo.x, lo.y, hi.x, hi.y]);

@@ -92,8 +92,10 @@ impl Run<'_> {
             && self.scale.same(traced.last.contact, d.contact)
         {
             // Nothing gained from the end: the caller goes on to its verdict.
+            self.out.trace_cases.push(None);
             return false;
         }
+        self.out.trace_cases.push(Some(case));
         if traced.line.len() >= 2 {
             self.out.w1.push(traced.line.clone());
         }
