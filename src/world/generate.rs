@@ -212,11 +212,20 @@ fn undercut(rng: &mut ChaCha8Rng) -> (Vec<Vec2>, String) {
         let w = inner.last().unwrap().x;
         inner = inner.iter().rev().map(|p| v2(w - p.x, p.y)).collect();
     }
+    (
+        between_shoulders(inner, (sl, dl), (sr, dr)),
+        kind.to_string(),
+    )
+}
+
+/// `inner` (from `(0, 0)` to `(w, 0)`) between a left and a right shoulder, each `(length,
+/// drop)`.
+fn between_shoulders(inner: Vec<Vec2>, left: (f64, f64), right: (f64, f64)) -> Vec<Vec2> {
     let w = inner.last().unwrap().x;
-    let mut pts = vec![v2(-sl, -dl)];
+    let mut pts = vec![v2(-left.0, -left.1)];
     pts.extend(inner);
-    pts.push(v2(w + sr, -dr));
-    (pts, kind.to_string())
+    pts.push(v2(w + right.0, -right.1));
+    pts
 }
 
 /// Surface from `(0, 0)` to `(w, 0)` of a pit whose rims overhang its walls.
@@ -365,11 +374,10 @@ fn slots(rng: &mut ChaCha8Rng) -> (Vec<Vec2>, String) {
             },
         )
     };
-    let w = inner.last().unwrap().x;
-    let mut pts = vec![v2(-sl, -dl)];
-    pts.extend(inner);
-    pts.push(v2(w + sr, -dr));
-    (pts, kind.to_string())
+    (
+        between_shoulders(inner, (sl, dl), (sr, dr)),
+        kind.to_string(),
+    )
 }
 
 /// Surface from `(0, 0)` to `(w, 0)` of a straight slot with a square blind end, tilted from
