@@ -1,6 +1,6 @@
 //! Static and kinetic friction measured from contact forces, not read back from the config.
 
-use pullsense::sim::{FrictionLab, LabDrive, LabSample};
+use pullsense::sim::{FrictionLab, LabDrive, LabSample, StickSlipCounter};
 
 const DT: f64 = 0.001;
 const FN: f64 = 10.0;
@@ -45,21 +45,15 @@ fn a_rising_force_breaks_away_at_mu_s_then_slides_at_mu_k() {
     }
 }
 
-/// Count stick-slip cycles: the block, having slid, sticks (speed below the threshold) and slides again.
-fn cycles(log: &[LabSample]) -> usize {
-    let (mut slid, mut stuck, mut n) = (false, false, 0);
+/// Count stick-slip cycles with the rig's own counter: the block, having slid, sticks (speed
+/// below the threshold, held by static friction below `mu_s · N`) and slides again.
+fn cycles(log: &[LabSample], mu_s: f64) -> u64 {
+    let mut counter = StickSlipCounter::default();
     for s in log {
-        if s.speed_mps > SLIP {
-            if stuck {
-                n += 1;
-                stuck = false;
-            }
-            slid = true;
-        } else if slid {
-            stuck = true;
-        }
+        let contact = Some((s.speed_mps, s.friction_n, s.normal_n));
+        counter.observe(true, contact, mu_s, SLIP);
     }
-    n
+    counter.events
 }
 
 /// The first 3 s are skipped: the start-up transient of the spring-mass is not stick-slip.
@@ -71,10 +65,15 @@ fn a_spring_dragged_block_stick_slips_only_when_mu_s_exceeds_mu_k() {
         speed_mps: 0.003,
     };
     let mut lab = FrictionLab::new(0.9, 0.5, SLIP, 1.0, drive, DT);
-    let with = cycles(&run(&mut lab, 11.0)[3000..]);
+    let with = cycles(&run(&mut lab, 11.0)[3000..], 0.9);
     let mut lab = FrictionLab::new(0.7, 0.7, SLIP, 1.0, drive, DT);
-    let without = cycles(&run(&mut lab, 11.0)[3000..]);
-    println!("stick-slip cycles: {with} with mu_s > mu_k, {without} with mu_s = mu_k");
+    let without = cycles(&run(&mut lab, 11.0)[3000..], 0.7);
+    let mut lab = FrictionLab::new(0.0, 0.0, SLIP, 1.0, drive, DT);
+    let frictionless = cycles(&run(&mut lab, 11.0)[3000..], 0.0);
+    println!(
+        "stick-slip cycles: {with} with mu_s > mu_k, {without} with mu_s = mu_k, {frictionless} at mu 0"
+    );
     assert!(with >= 3, "{with} cycles");
     assert_eq!(without, 0);
+    assert_eq!(frictionless, 0);
 }

@@ -198,3 +198,95 @@ fn a_compliant_drive_stick_slips_and_a_stiff_one_does_not() {
     assert!(soft_events > 0);
     assert_eq!(stiff_events, 0);
 }
+
+/// A probe resting on the floor at `phi` from the normal, tip to the right of the joint, settled
+/// under the clockwise torque that presses it down.
+fn resting(cfg: &RigConfig, phi_deg: f64) -> Rig {
+    let (_, rig) = drag(cfg, phi_deg, true, 0.1, 0.0);
+    rig
+}
+
+#[test]
+fn a_trace_that_got_where_it_was_sent_ends_at_its_limit_and_a_jam_is_blocked() {
+    use pullsense::probe::{MotionEnd, Probe, TraceCommand, TraceControl};
+    // A 30 mm pull along the floor: the pressed tip keeps the joint a compliance offset short of
+    // its set point, which is arriving, not a block.
+    let cfg = config(0.8, 0.8);
+    let mut rig = resting(&cfg, 30.0);
+    let out = rig.trace(
+        TraceCommand {
+            direction: v2(-1.0, 0.0),
+            torque_sign: -1.0,
+            max_distance_m: 0.03,
+        },
+        &mut |_| TraceControl::Continue,
+    );
+    let offset = (rig.command().target - rig.sensors().joint_pos).norm();
+    println!(
+        "pull 30 mm at 30°: {:?}, travelled {:.4} m, offset {:.2} mm",
+        out.end,
+        out.travelled,
+        offset * 1e3
+    );
+    assert!(out.sensors.tip().is_some(), "the tip left the floor");
+    assert_eq!(out.end, MotionEnd::Limit);
+    assert!(out.travelled > 0.025);
+    // Pushing 30 mm at 30° without friction (it slides) ends where it was sent too.
+    let mut rig = resting(&config(0.0, 0.0), 30.0);
+    let out = rig.trace(
+        TraceCommand {
+            direction: v2(1.0, 0.0),
+            torque_sign: -1.0,
+            max_distance_m: 0.03,
+        },
+        &mut |_| TraceControl::Continue,
+    );
+    let offset = (rig.command().target - rig.sensors().joint_pos).norm();
+    println!(
+        "push 30 mm at 30°, mu 0: {:?}, travelled {:.4} m, offset {:.2} mm",
+        out.end,
+        out.travelled,
+        offset * 1e3
+    );
+    assert_eq!(out.end, MotionEnd::Limit);
+    // Pushing 30 mm at 30° with mu 0.8 (tan phi < mu): the joint falls behind and the motion
+    // ends blocked, short of where it was sent.
+    let mut rig = resting(&cfg, 30.0);
+    let out = rig.trace(
+        TraceCommand {
+            direction: v2(1.0, 0.0),
+            torque_sign: -1.0,
+            max_distance_m: 0.03,
+        },
+        &mut |_| TraceControl::Continue,
+    );
+    println!(
+        "push 30 mm at 30°: {:?}, travelled {:.4} m",
+        out.end, out.travelled
+    );
+    assert_eq!(out.end, MotionEnd::Blocked);
+    assert!(out.travelled < 0.9 * 0.03);
+    assert!(rig.instruments().jam_events >= 1, "the jam was not counted");
+}
+
+#[test]
+fn stick_slip_reads_zero_without_friction() {
+    // The compliant drive that stick-slips at (0.9, 0.5), pulling and pushing at 45°: without
+    // friction nothing holds the tip, so nothing is counted.
+    let events = |mu_s: f64, mu_k: f64, pull: bool, drive: Drive| {
+        let mut c = config(mu_s, mu_k);
+        c.drive = drive;
+        let (_, rig) = drag(&c, 45.0, pull, 0.003, 0.03);
+        rig.instruments().stick_slip_events
+    };
+    let zero = [true, false].map(|pull| events(0.0, 0.0, pull, Drive::Compliant));
+    let equal_stiff = [true, false].map(|pull| events(0.7, 0.7, pull, Drive::Stiff));
+    let equal_soft = [true, false].map(|pull| events(0.7, 0.7, pull, Drive::Compliant));
+    let push_soft = events(0.9, 0.5, false, Drive::Compliant);
+    println!(
+        "stick-slip (pull, push): mu 0 compliant {zero:?}; mu 0.7/0.7 stiff {equal_stiff:?}, \
+         compliant {equal_soft:?}; compliant push at 0.9/0.5: {push_soft}"
+    );
+    assert_eq!(zero, [0, 0]);
+    assert_eq!(equal_stiff, [0, 0]);
+}

@@ -60,7 +60,7 @@ pub fn parse_list(text: &str) -> Result<Vec<f64>, String> {
 /// One row of a sweep's CSV: a grid point and the summary of its runs.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SweepRow {
-    /// `pulling` or `naive`.
+    /// `pulling`, `pushing` or `naive`.
     pub strategy: String,
     /// Static friction.
     pub mu_s: f64,

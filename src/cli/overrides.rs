@@ -12,7 +12,8 @@ pub struct PlanArgs {
     /// Probe backend: ideal (exact geometry) or physics (the rapier rig).
     #[arg(long, default_value = "physics")]
     pub backend: Backend,
-    /// Planner: pulling (Kaneko–Tsuji) or naive (the pushing baseline of Fig. 2(a)).
+    /// Planner: pulling (Kaneko–Tsuji), pushing (its twin with the mirrored tracing law) or naive
+    /// (the pushing baseline of Fig. 2(a)).
     #[arg(long, default_value = "pulling")]
     pub strategy: Strategy,
 }

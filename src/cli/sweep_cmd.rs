@@ -38,7 +38,7 @@ pub struct SweepArgs {
     /// Probe backend: ideal or physics.
     #[arg(long, default_value = "physics")]
     backend: Backend,
-    /// Planners, comma-separated: pulling, naive (each is a dimension of the grid).
+    /// Planners, comma-separated: pulling, pushing, naive (each is a dimension of the grid).
     #[arg(long, default_value = "pulling", value_delimiter = ',')]
     strategy: Vec<Strategy>,
     /// Worker threads; default: all cores.

@@ -5,7 +5,7 @@ use crate::config::Config;
 use crate::ideal::IdealProbe;
 use crate::oracle::{Touchability, touchability};
 use crate::planner::naive::explore_naive;
-use crate::planner::{Exploration, Status, explore};
+use crate::planner::{Exploration, PlannerConfig, Status, TracingLaw, explore};
 use crate::probe::{ArmGeometry, Probe, Sensors};
 use crate::replay::{RecordConfig, Recorder, Recording, Tape, watch_rig};
 use crate::sim::Rig;
@@ -63,7 +63,11 @@ pub enum Strategy {
     /// The pulling-motion algorithm of Kaneko & Tsuji.
     #[default]
     Pulling,
-    /// The pushing baseline of the paper's Fig. 2(a): insert at the lid's middle, trace both ways.
+    /// The pulling planner's twin with the mirrored tracing law (the tip leads, no Case 3 stop):
+    /// the controlled experiment against `Pulling`.
+    Pushing,
+    /// The pushing baseline of the paper's Fig. 2(a): insert a quarter of the lid from one end,
+    /// trace both ways.
     Naive,
 }
 
@@ -72,6 +76,7 @@ impl Strategy {
     pub fn name(self) -> &'static str {
         match self {
             Strategy::Pulling => "pulling",
+            Strategy::Pushing => "pushing",
             Strategy::Naive => "naive",
         }
     }
@@ -88,9 +93,10 @@ impl std::str::FromStr for Strategy {
     fn from_str(s: &str) -> Result<Self, String> {
         match s {
             "pulling" => Ok(Strategy::Pulling),
+            "pushing" => Ok(Strategy::Pushing),
             "naive" => Ok(Strategy::Naive),
             _ => Err(format!(
-                "unknown strategy `{s}` (expected pulling or naive)"
+                "unknown strategy `{s}` (expected pulling, pushing or naive)"
             )),
         }
     }
@@ -198,8 +204,13 @@ fn run(
         wall_time_s: 0.0,
     };
     let lids: Vec<_> = world.lids().iter().map(|&l| world.lid_points(l)).collect();
+    let with_law = |law| PlannerConfig {
+        tracing_law: law,
+        ..cfg.planner.clone()
+    };
     let strategy = |probe: &mut dyn Probe| match settings.strategy {
-        Strategy::Pulling => explore(probe, &lids, world.eps(), &cfg.planner),
+        Strategy::Pulling => explore(probe, &lids, world.eps(), &with_law(TracingLaw::Pulling)),
+        Strategy::Pushing => explore(probe, &lids, world.eps(), &with_law(TracingLaw::Pushing)),
         Strategy::Naive => {
             explore_naive(probe, &lids, world.eps(), cfg.planner.approach_clearance_m)
         }

@@ -107,6 +107,22 @@ pub enum AreaOrder {
     Latest,
 }
 
+/// How a tracing motion leans the probe and drives its end joint (Theorem 4, or its mirror).
+///
+/// Not a configuration key: the run's strategy sets it (`pulling` or `pushing`), so a record's
+/// strategy always names the law that ran.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TracingLaw {
+    /// Theorem 4: `v` at `lean_rad` from `-t*` (the tip trails the end joint), the torque
+    /// `tau0 · sgn(v, t*)`, and Case 3 stops a trace the moment `v·t > 0`.
+    #[default]
+    Pulling,
+    /// The mirror: the probe is brought back to the point turned `lean_rad` towards the side it
+    /// heads for, so its tip leads; `v` at `lean_rad` from `+t` on that side (`v·t > 0`), the
+    /// same constant torque turning the tip onto the surface ahead, and no Case 3 stop.
+    Pushing,
+}
+
 /// The geometry of the pass-line families.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -268,6 +284,9 @@ pub struct PlannerConfig {
     pub trace: TraceConfig,
     /// Insertions, bisection and free motion.
     pub motion: MotionConfig,
+    /// The tracing law; set by the strategy, never read from a file.
+    #[serde(skip)]
+    pub tracing_law: TracingLaw,
 }
 
 impl Default for PlannerConfig {
@@ -288,6 +307,7 @@ impl Default for PlannerConfig {
             lines: PassLinesConfig::default(),
             trace: TraceConfig::default(),
             motion: MotionConfig::default(),
+            tracing_law: TracingLaw::Pulling,
         }
     }
 }

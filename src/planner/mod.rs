@@ -23,6 +23,6 @@ pub mod naive;
 pub mod regions;
 pub mod tracing;
 
-pub use config::{AreaOrder, Fallback, PassFamily, PlannerConfig};
+pub use config::{AreaOrder, Fallback, PassFamily, PlannerConfig, TracingLaw};
 pub use exploration::{Case, CaseCounts, Exploration, FoundBy, PlannerCounters, Status};
 pub use explore::explore;

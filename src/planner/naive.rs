@@ -1,9 +1,11 @@
 //! The pushing baseline of the paper's Fig. 2(a): insert at an arbitrary point, then trace both
 //! ways from that first contact with the same torque law.
 //!
-//! For each lid `(A0, B0)`: the probe comes straight down (along the lid's inward normal) at the
-//! lid's middle; from the first contact it traces towards `B0` and then, after going back to the
-//! same insertion, towards `A0`. The end joint moves along the surface as the tip feels it: first
+//! For each lid `(A0, B0)`: the probe comes straight down (along the lid's inward normal) a
+//! quarter of the lid from `A0` ([`INSERT_FRAC`]), not at the middle, which in a symmetric pit
+//! is the local concave point from which both ways pull (the paper's Fig. 2(b)); from the first
+//! contact it traces towards `B0` and then, after going back to the same insertion, towards
+//! `A0`. The end joint moves along the surface as the tip feels it: first
 //! along the lid, then, segment by segment, along the chord of the last contacts (a surface
 //! follower), under the torque `tau = tau0 · sgn(v, t*)` of Theorem 4, which presses the tip
 //! towards the side it is heading for. Nothing keeps the motion a pulling one: towards the inside
@@ -29,7 +31,12 @@ const JUMP_EPS: f64 = 4.0;
 const MAX_SEGMENTS: usize = 2000;
 
 /// Length of one trace segment, as a multiple of `eps`: the heading is renewed after each.
-const SEGMENT_EPS: f64 = 2.5;
+/// At 2 mm `eps` and 0.1 m/s a segment lasts 0.2 s, longer than the rig's 50 ms jam window, so
+/// a segment that jams can be counted as a jam.
+const SEGMENT_EPS: f64 = 10.0;
+
+/// Where along the lid, from `A0`, the probe comes down.
+const INSERT_FRAC: f64 = 0.25;
 
 /// Explore every lid with the naive strategy; `eps` is the world's smoothness scale.
 pub fn explore_naive(
@@ -77,13 +84,14 @@ impl Lid<'_> {
         s.tip().map(|t| s.point_at(t.s_m))
     }
 
-    /// Insert straight down at the lid's middle and trace towards `end`; whether the tip got there.
+    /// Insert straight down a quarter of the lid from `A0` and trace towards `end`; whether the
+    /// tip got there.
     fn side(&mut self, end: Vec2) -> bool {
         let l = self.probe.arm().probe_m;
         let d = (self.b0 - self.a0).normalize();
         let up = Vec2::new(-d.y, d.x);
-        let mid = 0.5 * (self.a0 + self.b0);
-        // Rise clear of the lid's line, cross above it, and come down over the middle.
+        let mid = self.a0 + (self.b0 - self.a0) * INSERT_FRAC;
+        // Rise clear of the lid's line, cross above it, and come down over the insertion point.
         let s = self.probe.sensors().clone();
         let height = |p: Vec2| (p - self.a0).dot(&up);
         let tip = s.joint_pos + s.probe_dir * l;

@@ -21,9 +21,12 @@ use serde::{Deserialize, Serialize};
 /// - `jam_events`: episodes in which the end-joint set point moved, the probe was in contact, and
 ///   for longer than `jam_time_s` either the end joint advanced along the set-point velocity at
 ///   less than 20% of its speed or the tip it dragged slid at less than 20% of it (stuck).
-/// - `stick_slip_events`: within one steady motion (constant set-point velocity, tip in contact),
-///   each time the tip's tangential speed, having exceeded the slip threshold, fell below it and
-///   then rose above it again.
+/// - `stick_slip_events`: within one steady motion (constant, non-zero set-point velocity, tip in
+///   contact), each stick that breaks away: the tip sticks (slip speed below the slip threshold
+///   while the drive moves, held by static friction: tangential force below `mu_s · N`), then
+///   slips again (see [`StickSlipCounter`]). With no friction nothing holds a tip, so it reads
+///   exactly 0 at `mu_s = 0`; a tip that merely slows down (a dip in speed with no friction force
+///   holding it) is not a stick.
 /// - `max_penetration_m`: the deepest contact penetration seen (rapier's solver distance).
 /// - `sim_time_s`, `steps`: simulated time and physics steps.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -44,6 +47,53 @@ pub struct Instruments {
     pub steps: u64,
 }
 
+/// Counts stick-slip events over the samples of one contact (the rig's tip, the friction lab's
+/// block): a *stick* is a sample, after the contact has slipped in this steady drive, whose slip
+/// speed is below a quarter of the slip threshold (at rest, not merely slowed) while static
+/// friction holds it (`|Ft| < mu_s · N`, so never
+/// without friction); an *event* is a stick that ends in a slip (slip speed above the
+/// threshold). The breakaway from rest at a motion's start is not an event. Samples outside a
+/// steady drive reset it.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct StickSlipCounter {
+    slipped: bool,
+    stuck: bool,
+    /// Events so far.
+    pub events: u64,
+}
+
+impl StickSlipCounter {
+    /// One sample: `steady` says whether the drive moves steadily (otherwise the counter
+    /// resets); `slip_mps`, `tangential_n` and `normal_n` are the contact's slip speed, friction
+    /// force and normal force (`None`: no contact).
+    pub fn observe(
+        &mut self,
+        steady: bool,
+        contact: Option<(f64, f64, f64)>,
+        mu_s: f64,
+        slip_threshold_mps: f64,
+    ) {
+        let Some((slip, ft, n)) = contact.filter(|_| steady) else {
+            self.slipped = false;
+            self.stuck = false;
+            return;
+        };
+        if slip > slip_threshold_mps {
+            if self.stuck {
+                self.events += 1;
+            }
+            self.slipped = true;
+            self.stuck = false;
+        } else if self.slipped
+            && slip < STICK_FRAC * slip_threshold_mps
+            && n > 0.0
+            && ft.abs() < mu_s * n
+        {
+            self.stuck = true;
+        }
+    }
+}
+
 /// The per-step state behind [`Instruments`].
 #[derive(Debug, Clone, Default)]
 pub(crate) struct InstrumentState {
@@ -52,9 +102,11 @@ pub(crate) struct InstrumentState {
     prev_cmd_vel: Option<Vec2>,
     blocked_s: f64,
     jam_counted: bool,
-    seen_slip: bool,
-    stuck: bool,
+    stick_slip: StickSlipCounter,
 }
+
+/// A stick is a slip speed below this fraction of the slip threshold (at rest, not slowed).
+const STICK_FRAC: f64 = 0.25;
 
 /// Joint speed towards the tip above which the arm counts as pushing, m/s.
 const PUSH_SPEED_MPS: f64 = 1e-3;
@@ -67,6 +119,10 @@ pub(crate) struct StepObservation {
     pub tip_point: Option<Vec2>,
     pub tip_tangential_speed: f64,
     pub tip_force_n: f64,
+    /// The tip's friction force (signed along the contact tangent), newtons.
+    pub tip_friction_n: f64,
+    /// The static friction coefficient.
+    pub mu_s: f64,
     pub contact_threshold_n: f64,
     /// How far the set point is ahead of the joint along the probe axis, metres.
     pub cmd_lead: f64,
@@ -105,8 +161,6 @@ impl InstrumentState {
         if !steady {
             self.blocked_s = 0.0;
             self.jam_counted = false;
-            self.seen_slip = false;
-            self.stuck = false;
         }
         self.prev_cmd_vel = Some(o.cmd_vel);
         if speed > 0.0 && o.in_contact {
@@ -126,19 +180,11 @@ impl InstrumentState {
         } else {
             self.blocked_s = 0.0;
         }
-        if steady && o.tip_point.is_some() {
-            if o.tip_tangential_speed > o.slip_threshold {
-                if self.stuck {
-                    c.stick_slip_events += 1;
-                    self.stuck = false;
-                }
-                self.seen_slip = true;
-            } else if self.seen_slip {
-                self.stuck = true;
-            }
-        } else {
-            self.seen_slip = false;
-            self.stuck = false;
-        }
+        let tip = o
+            .tip_point
+            .map(|_| (o.tip_tangential_speed, o.tip_friction_n, o.tip_force_n));
+        self.stick_slip
+            .observe(steady, tip, o.mu_s, o.slip_threshold);
+        c.stick_slip_events = self.stick_slip.events;
     }
 }

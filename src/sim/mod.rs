@@ -18,7 +18,7 @@ pub use controller::{Command, Controller, EndGoal};
 pub use demo::{DemoReport, run_demo};
 pub use friction::StickSlipFriction;
 pub use friction_lab::{FrictionLab, LabDrive, LabSample};
-pub use instruments::Instruments;
+pub use instruments::{Instruments, StickSlipCounter};
 pub use layout::arm_layout;
 pub use probe_config::ProbeConfig;
 pub use rig::{Rig, RigContact, RigError, StepObserver};

@@ -13,6 +13,14 @@ use crate::probe::{
 const BLOCK_FORCE_N: f64 = 20.0;
 /// Time the end joint gets to reach a set point that has stopped, seconds.
 const SETTLE_S: f64 = 0.5;
+/// Force at which a joint that has settled short of an arrived set point counts as held back
+/// (blocked) rather than resting on a compliance offset, N. A tip pressed by the tracing torque
+/// or a preload leaves the joint `force / kp` short (about 1 mm at 2 N on the stiff drive).
+const ARRIVE_FORCE_N: f64 = 5.0;
+/// Joint speed below which a joint short of an arrived set point has settled, m/s.
+const SETTLED_MPS: f64 = 1e-3;
+/// Least time after arrival before a settled joint is judged, seconds.
+const SETTLE_MIN_S: f64 = 0.02;
 /// Turn after which a swing's contacts count as new, radians.
 const RELEASE_ANGLE_RAD: f64 = 0.02;
 /// Angle error at which a swing counts as blocked, radians.
@@ -105,6 +113,11 @@ impl Rig {
     }
 
     /// Drive the set point along `p0 + dir·d(t)` at `speed` until `done` says so.
+    ///
+    /// `Blocked` is a jam: the joint fell more than [`BLOCK_FORCE_N`]` / kp` behind the moving
+    /// set point, or settled after arrival held back by more than [`ARRIVE_FORCE_N`]` / kp`.
+    /// A joint that settles within that of the set point got where it was sent (a pressed tip
+    /// keeps it a compliance offset short): `Limit`.
     fn linear<F>(
         &mut self,
         dir: Vec2,
@@ -120,6 +133,7 @@ impl Rig {
         let dt = self.dt();
         let timeout = self.steps_for(self.config().primitive_timeout_s);
         let lag_max = self.block_lag_m();
+        let arrive_tol = ARRIVE_FORCE_N / self.config().gains().kp_n_per_m;
         let mut d = 0.0;
         let mut arrived_s = 0.0;
         for _ in 0..timeout {
@@ -143,12 +157,22 @@ impl Rig {
             if (target - s.joint_pos).norm() > lag_max {
                 return (MotionEnd::Blocked, travelled);
             }
-            if !moving && (target - s.joint_pos).norm() < 5e-4 {
-                return (MotionEnd::Limit, travelled);
-            }
-            if arrived_s > SETTLE_S {
-                // The set point arrived long ago and the joint is still short of it.
-                return (MotionEnd::Blocked, travelled);
+            if !moving {
+                let short = (target - s.joint_pos).norm();
+                if short < 5e-4 {
+                    return (MotionEnd::Limit, travelled);
+                }
+                let settled = arrived_s >= SETTLE_MIN_S && s.joint_vel.norm() < SETTLED_MPS;
+                if settled || arrived_s > SETTLE_S {
+                    // Resting a compliance offset short of the set point is arriving; held
+                    // back by more is a jam.
+                    let end = if short <= arrive_tol {
+                        MotionEnd::Limit
+                    } else {
+                        MotionEnd::Blocked
+                    };
+                    return (end, travelled);
+                }
             }
         }
         let travelled = (self.sensors().joint_pos - p0).dot(&dir);

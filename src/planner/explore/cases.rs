@@ -3,7 +3,7 @@
 //! and the policy that follows each case.
 
 use super::super::area::{Area, Posture};
-use super::super::config::{Fallback, PlannerConfig};
+use super::super::config::{Fallback, PlannerConfig, TracingLaw};
 use super::super::exploration::Case;
 use super::accept::Scale;
 use crate::geometry::Vec2;
@@ -64,6 +64,8 @@ pub(super) struct TraceWatch {
     jump_m: f64,
     spacing_m: f64,
     lost_samples: usize,
+    /// Case 3 applies (the pulling law); the pushing law pushes on.
+    stop_pushing: bool,
     missing: usize,
     traced: Traced,
 }
@@ -78,6 +80,7 @@ impl TraceWatch {
             jump_m: cfg.trace.jump_eps * eps,
             spacing_m: cfg.trace.point_spacing_eps * eps,
             lost_samples: cfg.trace.lost_samples,
+            stop_pushing: cfg.tracing_law == TracingLaw::Pulling,
             missing: 0,
             traced: Traced {
                 line: vec![start.contact],
@@ -99,7 +102,7 @@ impl TraceWatch {
         if tip.is_some_and(|t| (t - self.fin).norm() < self.reach_m) {
             return stop(self, TraceStop::Reached);
         }
-        if self.v.dot(&s.probe_dir) > 0.0 {
+        if self.stop_pushing && self.v.dot(&s.probe_dir) > 0.0 {
             return stop(self, TraceStop::Pushing);
         }
         let side = s.contacts.iter().find(|c| c.face != Face::Tip);
@@ -322,6 +325,23 @@ mod tests {
         let (t, n) = run(watch(), &[s]);
         assert_eq!((t.stop, n), (TraceStop::Pushing, 1));
         assert_eq!(classify(t.stop, &area(), &scale()), Case::Pushing);
+        // Under the pushing law the same sample goes on.
+        let cfg = PlannerConfig {
+            tracing_law: TracingLaw::Pushing,
+            ..PlannerConfig::default()
+        };
+        let start = Posture {
+            joint: v2(0.0, 0.0),
+            contact: v2(0.0, -0.12),
+        };
+        let w = TraceWatch::new(start, v2(-1.0, 1.0).normalize(), v2(-0.05, -0.1), &cfg, EPS);
+        // (The same tip point, the probe now leaning along the motion.)
+        let mut s = tip_at(0.0, -0.12);
+        s.probe_dir = v2(-1.0, -0.2).normalize();
+        s.joint_pos = v2(0.0, -0.12) - s.probe_dir * 0.12;
+        assert!(w.v.dot(&s.probe_dir) > 0.0);
+        let (t, n) = run(w, &[s]);
+        assert_eq!((t.stop, n), (TraceStop::Ended, 1));
     }
 
     #[test]

@@ -1,10 +1,14 @@
 //! Phase 2, tracing by pulling (Theorem 4): the legs from the local concave point, each watched
-//! sample by sample, classified into the paper's cases and followed by the case's policy.
+//! sample by sample, classified into the paper's cases and followed by the case's policy. Under
+//! the pushing law each leg first comes back to its point leaning the other way (its tip
+//! leading) and pushes; everything else is the same.
 
 use super::super::area::{Area, Destination, Posture};
-use super::super::config::Fallback;
+use super::super::config::{Fallback, TracingLaw};
 use super::super::exploration::Case;
-use super::super::tracing::{FinalState, TraceChoice, pulling_directions, tracing_plan};
+use super::super::tracing::{
+    FinalState, TraceChoice, pulling_directions, pushing_twin, tracing_plan,
+};
 use super::Run;
 use super::cases::{FollowUp, Leg, TraceStop, TraceWatch, classify, follow_up};
 use super::motion::{Line, Touch};
@@ -65,15 +69,32 @@ impl Run<'_> {
         stack: &mut Vec<Area>,
         leg: Leg,
     ) -> bool {
+        let fin = match choice.dest {
+            Destination::A => area.a,
+            Destination::B => area.b,
+        };
+        // The pushing law comes back to the point leaning the other way and pushes from there.
+        let (d, motion) = match self.cfg.tracing_law {
+            TracingLaw::Pulling => (d, choice),
+            TracingLaw::Pushing => {
+                let t = (d.contact - d.joint).normalize();
+                let (posture, twin) = pushing_twin(t, choice, self.cfg.lean_rad);
+                match self.reapproach(lid, d, posture, Line::Turned, Touch::MustHold) {
+                    Some(p) => (p, twin),
+                    None if leg == Leg::FromEnd => return false,
+                    None => {
+                        let fin_posture = self.end_posture(area, choice.dest);
+                        self.push_area(Area::register(choice.dest, d, fin_posture), stack);
+                        return true;
+                    }
+                }
+            }
+        };
         let TraceChoice {
             v,
             torque_sign,
             dest,
-        } = choice;
-        let fin = match dest {
-            Destination::A => area.a,
-            Destination::B => area.b,
-        };
+        } = motion;
         let mut watch = TraceWatch::new(d, v, fin, &self.cfg, self.scale.eps);
         let max_d = self.cfg.trace.max_travel_factor * ((area.a - area.b).norm() + self.probe_m());
         self.probe.trace(
@@ -122,9 +143,20 @@ impl Run<'_> {
             FollowUp::TiltedRetry => {
                 if !self.over_budget() {
                     // Come back to the point with the probe tilted along the pulling direction
-                    // (the tip trailing) and try again.
-                    let t = -v;
-                    if let Some(p) = self.reapproach(lid, d, t, Line::Turned, Touch::MustHold) {
+                    // (the tip trailing) and try again. (The pushing law's own re-approach
+                    // turns that line back by the lean, so it retries from the line the probe
+                    // came in on, pushing at the lean from it: the posture is set there.)
+                    let t = -choice.v;
+                    let back = match self.cfg.tracing_law {
+                        TracingLaw::Pulling => {
+                            self.reapproach(lid, d, t, Line::Turned, Touch::MustHold)
+                        }
+                        TracingLaw::Pushing => Some(Posture {
+                            joint: d.contact - t * self.probe_m(),
+                            contact: d.contact,
+                        }),
+                    };
+                    if let Some(p) = back {
                         let (to_b, to_a) = pulling_directions(t, self.cfg.lean_rad);
                         let again = if dest == Destination::A { to_a } else { to_b };
                         self.out.counters.tilted_retries += 1;
