@@ -9,7 +9,18 @@
 //! - pushing slide <= 1 mm (measured max 0.43 mm) and no jam (measured 0);
 //! - shape error max <= 2 mm (measured max 1.19 mm);
 //! - the naive baseline at the highest friction covers less than half of what pulling covers
-//!   (measured mean coverage 0.04 vs 1.00).
+//!   (measured mean coverage 0.04 vs 1.00 before issue 11; 0.310 vs 1.000 on 2026-12-16, with
+//!   naive inserting a quarter of the lid from `A0` and `linear`'s new block rule).
+//!
+//! The trend, with the pushing twin (`Strategy::Pushing`) on v-groove, round-bowl and fig17-pit
+//! at a 600 s simulated-time budget, measured on 2026-12-16 by this test (`-- --nocapture`):
+//! - at mu = 0 its mean coverage is within 0.05 of pulling's (measured 1.000 vs 1.000);
+//! - at (1.0, 0.8) it is at least 0.2 below its own mu = 0 figure (measured 0.201: 0.192, 0.264
+//!   and 0.146, every run incomplete with 24–37 jams; a margin of 0.6);
+//! - pulling at (1.0, 0.8) keeps mean coverage >= 0.95 (measured 1.000).
+//!
+//! Pulling's figures above did not move with issue 11's changes to the rig (28 of 28 complete,
+//! coverage min 0.995, shape error max 1.09 mm, pushing slide 0.00 mm, no jam).
 
 mod common;
 
@@ -35,12 +46,23 @@ fn worlds() -> Vec<Arc<World>> {
 /// Every world at every friction setting, `strategy`, on the physics backend: records by
 /// friction setting, each in world order.
 fn runs(strategy: Strategy, friction: &[(f64, f64)]) -> Vec<Vec<RunRecord>> {
-    let worlds = worlds();
+    let budget = Config::default().planner.max_sim_time_s;
+    runs_with(&worlds(), strategy, friction, budget)
+}
+
+/// [`runs`] on the given worlds, with a simulated-time budget per run, seconds.
+fn runs_with(
+    worlds: &[Arc<World>],
+    strategy: Strategy,
+    friction: &[(f64, f64)],
+    max_sim_time_s: f64,
+) -> Vec<Vec<RunRecord>> {
     let mut jobs = Vec::new();
     for (f, &(mu_s, mu_k)) in friction.iter().enumerate() {
         let mut config = Config::default();
         config.rig.mu_s = mu_s;
         config.rig.mu_k = mu_k;
+        config.planner.max_sim_time_s = max_sim_time_s;
         for (i, w) in worlds.iter().enumerate() {
             jobs.push(BatchJob {
                 index: (f * worlds.len() + i) as u64,
@@ -94,20 +116,62 @@ fn pulling_succeeds_at_every_friction_setting() {
     }
 }
 
+/// The worlds of the pushing twin: those where it finishes at mu = 0 in well under
+/// [`TWIN_SIM_S`] (measured 97, 30 and 439 s of simulated time; on sawtooth and `mixed` seeds 5
+/// and 12 it spends the whole primitive budget, minutes of wall time on 2 cores).
+fn twin_worlds() -> Vec<Arc<World>> {
+    let w = worlds();
+    [0, 1, 3].into_iter().map(|i| w[i].clone()).collect()
+}
+
+/// The simulated-time budget of a run in the twin comparison, for both strategies (a jammed
+/// pushing run at (1.0, 0.8) would otherwise go on for 2,600–3,200 s, over a minute of wall
+/// time each).
+const TWIN_SIM_S: f64 = 600.0;
+
 #[test]
-fn pushing_baseline_falls_behind_with_friction() {
-    let high = [FRICTION[3]];
-    let naive = runs(Strategy::Naive, &high);
-    let pulling = runs(Strategy::Pulling, &high);
-    let (n, p) = (mean_coverage(&naive[0]), mean_coverage(&pulling[0]));
+fn pushing_twin_matches_pulling_without_friction_and_falls_behind_with_it() {
+    let settings = [(0.0, 0.0), FRICTION[3]];
+    let twin = runs_with(&twin_worlds(), Strategy::Pushing, &settings, TWIN_SIM_S);
+    let pulling = runs_with(&twin_worlds(), Strategy::Pulling, &settings, TWIN_SIM_S);
+    let naive = runs(Strategy::Naive, &[FRICTION[3]]);
+    for r in twin.iter().chain(&pulling).flatten() {
+        println!(
+            "{} {} at ({}, {}): {} coverage {:.3} jams {} slide {:.1} mm",
+            r.strategy,
+            r.world,
+            r.mu_s,
+            r.mu_k,
+            r.status,
+            r.metrics.coverage,
+            r.jam_events,
+            r.pushing_slide_m * 1e3
+        );
+    }
+    let (push0, push1) = (mean_coverage(&twin[0]), mean_coverage(&twin[1]));
+    let (pull0, pull1) = (mean_coverage(&pulling[0]), mean_coverage(&pulling[1]));
+    let n = mean_coverage(&naive[0]);
     println!(
-        "mean coverage at {:?}: naive {n:.3}, pulling {p:.3}",
-        high[0]
+        "mean coverage: pushing {push0:.3} at mu 0, {push1:.3} at (1.0, 0.8); pulling {pull0:.3}, \
+         {pull1:.3}; naive {n:.3} at (1.0, 0.8)"
     );
     assert!(
-        naive[0]
-            .iter()
-            .all(|r| r.strategy == pullsense::eval::Strategy::Naive)
+        twin.iter()
+            .flatten()
+            .all(|r| r.strategy == Strategy::Pushing)
     );
-    assert!(n < 0.5 * p, "naive {n:.3} vs pulling {p:.3}");
+    // Without friction the twin is close to pulling (measured 1.000 vs 1.000).
+    assert!(
+        push0 >= pull0 - 0.05,
+        "pushing {push0:.3} vs pulling {pull0:.3} at mu 0"
+    );
+    // With friction it falls well below its own frictionless figure (measured 0.201).
+    assert!(
+        push1 <= push0 - 0.2,
+        "pushing {push1:.3} at (1.0, 0.8) vs {push0:.3} at mu 0"
+    );
+    // Pulling holds.
+    assert!(pull1 >= 0.95, "pulling {pull1:.3} at (1.0, 0.8)");
+    // The baseline of Fig. 2(a) covers less than half of what pulling covers.
+    assert!(n < 0.5 * pull1, "naive {n:.3} vs pulling {pull1:.3}");
 }
