@@ -146,6 +146,10 @@ pub struct Comparison {
     pub flips: Vec<Flip>,
     /// What failed the comparison (`success` and the named figures that got worse).
     pub failed_on: Vec<String>,
+    /// The base batch's runs that are not complete, by reason (see [`super::reasons`]).
+    pub base_reasons: Vec<(String, u64)>,
+    /// The same for the new batch.
+    pub new_reasons: Vec<(String, u64)>,
 }
 
 impl Comparison {
@@ -252,7 +256,12 @@ pub fn compare(
             failed_on.push(f.figure.name().to_string());
         }
     }
+    let reasons = |v: &[BatchRecord]| {
+        super::reasons(&v.iter().map(|r| r.run.clone()).collect::<Vec<RunRecord>>())
+    };
     Ok(Comparison {
+        base_reasons: reasons(&base),
+        new_reasons: reasons(&new),
         pairs: base.len(),
         alpha: cfg.alpha,
         success,

@@ -3,7 +3,7 @@
 
 use super::{percentile, wilson_interval};
 use crate::config::SuccessCriteria;
-use crate::eval::{RunRecord, RunStatus};
+use crate::eval::{Reason, RunRecord, RunStatus};
 use serde::Serialize;
 use std::fmt;
 
@@ -26,6 +26,9 @@ pub struct Summary {
     pub diverged: u64,
     /// See `complete`.
     pub errors: u64,
+    /// The runs that are not complete, by reason (report order; `unstated` counts records
+    /// written before records carried a reason).
+    pub reasons: Vec<(String, u64)>,
     /// Coverage: mean, 5th percentile, minimum.
     pub coverage_mean: f64,
     /// See `coverage_mean`.
@@ -62,6 +65,42 @@ fn mean(v: &[f64]) -> f64 {
     }
 }
 
+/// The non-complete runs of `records` by reason, in [`Reason::ALL`] order, then `unstated`.
+pub fn reasons(records: &[RunRecord]) -> Vec<(String, u64)> {
+    let short = |r: &&RunRecord| r.status != RunStatus::Complete;
+    let mut out: Vec<(String, u64)> = Reason::ALL
+        .iter()
+        .map(|&k| {
+            let n = records
+                .iter()
+                .filter(short)
+                .filter(|r| r.reason == Some(k))
+                .count();
+            (k.name().to_string(), n as u64)
+        })
+        .collect();
+    let unstated = records
+        .iter()
+        .filter(short)
+        .filter(|r| r.reason.is_none())
+        .count();
+    out.push(("unstated".to_string(), unstated as u64));
+    out.retain(|&(_, n)| n > 0);
+    out
+}
+
+/// `reasons` as one line: `budget-sim-time 2, primitive-timeout 1` (`none` when empty).
+pub fn reasons_line(reasons: &[(String, u64)]) -> String {
+    if reasons.is_empty() {
+        return "none".to_string();
+    }
+    reasons
+        .iter()
+        .map(|(k, n)| format!("{k} {n}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 impl Summary {
     /// Summarise `records` under `success`.
     pub fn of(records: &[RunRecord], success: &SuccessCriteria) -> Summary {
@@ -86,6 +125,7 @@ impl Summary {
             incomplete: count(RunStatus::Incomplete),
             diverged: count(RunStatus::Diverged),
             errors: count(RunStatus::Error),
+            reasons: reasons(records),
             coverage_mean: mean(&coverage),
             coverage_p5: percentile(&coverage, 0.05),
             coverage_min: percentile(&coverage, 0.0),
@@ -105,7 +145,7 @@ impl Summary {
 
 impl fmt::Display for Summary {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let rows: [(&str, String); 10] = [
+        let rows: [(&str, String); 11] = [
             (
                 "runs",
                 format!(
@@ -113,6 +153,7 @@ impl fmt::Display for Summary {
                     self.runs, self.complete, self.incomplete, self.diverged, self.errors
                 ),
             ),
+            ("reasons", reasons_line(&self.reasons)),
             (
                 "success",
                 format!(

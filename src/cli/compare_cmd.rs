@@ -3,7 +3,7 @@
 use super::io::{bad, write_text};
 use super::results_read::read_results;
 use clap::Args;
-use pullsense::batch::{BatchRecord, CompareConfig, Comparison, Figure, compare};
+use pullsense::batch::{BatchRecord, CompareConfig, Comparison, Figure, compare, reasons_line};
 use pullsense::config::Config;
 use std::path::{Path, PathBuf};
 
@@ -86,6 +86,14 @@ fn print(c: &Comparison, args: &CompareArgs) {
             } else {
                 ""
             }
+        );
+    }
+    if !(c.base_reasons.is_empty() && c.new_reasons.is_empty()) {
+        println!(
+            "  {:<22} base: {}; new: {}",
+            "not complete, why",
+            reasons_line(&c.base_reasons),
+            reasons_line(&c.new_reasons)
         );
     }
     if c.flips.is_empty() {

@@ -94,7 +94,10 @@ pub fn report(out: &RunOutput) {
         "{} [{}]: {} — coverage {:.3} of {:.3} m touchable ({:.3} m contour); shape error max {:.2} mm, mean {:.2} mm",
         r.world,
         r.backend,
-        r.status,
+        match r.reason {
+            Some(why) => format!("{} ({why})", r.status),
+            None => r.status.to_string(),
+        },
         r.metrics.coverage,
         r.metrics.touchable_length_m,
         r.metrics.contour_length_m,

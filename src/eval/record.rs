@@ -3,7 +3,7 @@
 use super::Metrics;
 use super::run::{Backend, Strategy};
 use crate::config::SuccessCriteria;
-use crate::planner::{CaseCounts, FoundBy};
+use crate::planner::{CaseCounts, FoundBy, Reason};
 use serde::{Deserialize, Serialize};
 
 /// How a run ended, as recorded.
@@ -71,6 +71,11 @@ pub struct RunRecord {
     pub status: RunStatus,
     /// The error, when `status` is `error`.
     pub error: Option<String>,
+    /// Why the run is not `complete` (`approach-unreachable`, `primitive-timeout`,
+    /// `motion-blocked`, `budget-sim-time`, `budget-areas`, `budget-primitives`,
+    /// `end-not-reached`, `diverged`, `rig-error`, `panic`); absent from complete runs' records.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reason: Option<Reason>,
     /// The scores against the oracle (`contour_length_m` … `shape_error_mean_m`, flattened).
     #[serde(flatten)]
     pub metrics: Metrics,

@@ -1,6 +1,6 @@
 //! One run: build the backend, explore, score, and fill the record.
 
-use super::{Metrics, RunRecord, RunStatus, score};
+use super::{Metrics, Reason, RunRecord, RunStatus, score};
 use crate::config::Config;
 use crate::ideal::IdealProbe;
 use crate::oracle::{Touchability, touchability};
@@ -179,6 +179,7 @@ fn run(
         },
         status: RunStatus::Error,
         error: None,
+        reason: None,
         metrics: Metrics::default(),
         pushing_slide_m: 0.0,
         approach_slide_m: 0.0,
@@ -242,17 +243,21 @@ fn run(
         }));
     let out = match result {
         Ok(Ok(v)) => Ok(v),
-        Ok(Err(e)) => Err(e),
-        Err(panic) => Err(panic
-            .downcast_ref::<String>()
-            .cloned()
-            .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
-            .unwrap_or_else(|| "panic".to_string())),
+        Ok(Err(e)) => Err((Reason::RigError, e)),
+        Err(panic) => Err((
+            Reason::Panic,
+            panic
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
+                .unwrap_or_else(|| "panic".to_string()),
+        )),
     };
     let (exp, arm, inst, ok, sim_time, steps) = match out {
         Ok(v) => v,
-        Err(e) => {
+        Err((reason, e)) => {
             record.error = Some(e);
+            record.reason = Some(reason);
             record.wall_time_s = t0.elapsed().as_secs_f64();
             let out = RunOutput {
                 record,
@@ -269,12 +274,12 @@ fn run(
     let touch = touchability(world, shape, &cfg.oracle);
     let m = score(world, &touch, &exp);
     record.probe_length_m = arm.probe_m;
-    record.status = if !ok {
-        RunStatus::Diverged
+    (record.status, record.reason) = if !ok {
+        (RunStatus::Diverged, Some(Reason::Diverged))
     } else if exp.status == Status::Complete {
-        RunStatus::Complete
+        (RunStatus::Complete, None)
     } else {
-        RunStatus::Incomplete
+        (RunStatus::Incomplete, exp.reason)
     };
     record.metrics = m;
     record.pushing_slide_m = inst.pushing_slide_m;

@@ -3,6 +3,7 @@
 
 use super::area::Area;
 use super::config::{Fallback, PassFamily};
+use super::reason::Reason;
 use crate::geometry::Vec2;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -13,7 +14,8 @@ use std::collections::BTreeMap;
 pub enum Status {
     /// No unknown area is left.
     Complete,
-    /// A budget ran out with areas left.
+    /// Areas are left: a budget ran out, or the motions meant to decide an area failed (see
+    /// [`Exploration::reason`]).
     Incomplete,
 }
 
@@ -44,6 +46,12 @@ pub struct PlannerCounters {
     pub tilted_retries: u64,
     /// Tracing motions from an end of an area that no pass reached, before a `W3` verdict.
     pub end_traces: u64,
+    /// Pass lines and re-approaches whose motions did not happen as commanded (a free move that
+    /// did not reach its posture, an insertion that timed out or was blocked touching nothing).
+    pub motion_failures: u64,
+    /// Areas left unknown instead of `W3` because the motions meant to decide them failed or a
+    /// budget cut their entry search short (the evidence rule).
+    pub undecided: u64,
 }
 
 /// How a tracing motion ended, in the paper's terms (section 4.3 of the paper).
@@ -141,6 +149,8 @@ impl FoundBy {
 pub struct Exploration {
     /// How it ended.
     pub status: Status,
+    /// Why it is incomplete (`None` when complete).
+    pub reason: Option<Reason>,
     /// `W1`: polylines of sensed tip contact points.
     pub w1: Vec<Vec<Vec2>>,
     /// `W2`: areas closed by their chord.
@@ -162,10 +172,17 @@ pub struct Exploration {
 }
 
 impl Exploration {
+    /// Mark the run incomplete for `reason`; the first reason given is kept.
+    pub fn stop_short(&mut self, reason: Reason) {
+        self.status = Status::Incomplete;
+        self.reason.get_or_insert(reason);
+    }
+
     /// Nothing sensed yet: `complete` until a budget says otherwise.
     pub fn empty() -> Exploration {
         Exploration {
             status: Status::Complete,
+            reason: None,
             w1: Vec::new(),
             w2: Vec::new(),
             w3: Vec::new(),

@@ -20,9 +20,11 @@ pub mod exploration;
 pub mod explore;
 pub mod known;
 pub mod naive;
+pub mod reason;
 pub mod regions;
 pub mod tracing;
 
 pub use config::{AreaOrder, Fallback, PassFamily, PlannerConfig};
 pub use exploration::{Case, CaseCounts, Exploration, FoundBy, PlannerCounters, Status};
 pub use explore::explore;
+pub use reason::Reason;

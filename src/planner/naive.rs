@@ -15,7 +15,8 @@
 //! are done.
 //! Like the pulling planner, it sees only the probe's sensors.
 
-use super::exploration::{Exploration, Status};
+use super::exploration::Exploration;
+use super::reason::Reason;
 use crate::geometry::{Segment, Vec2, cross};
 use crate::probe::{MotionEnd, Probe, Sensors, TraceCommand, TraceControl};
 
@@ -51,7 +52,7 @@ pub fn explore_naive(
         let to_b = lid.side(b0);
         let to_a = lid.side(a0);
         if !(to_a && to_b) {
-            out.status = Status::Incomplete;
+            out.stop_short(Reason::EndNotReached);
         }
     }
     out

@@ -23,6 +23,10 @@ pub(super) enum PassOutcome {
     Side(Posture),
     /// Nothing was touched.
     Miss,
+    /// The pass did not happen as commanded: the free move to its start did not get there, or
+    /// the insertion timed out or was blocked touching nothing (how it ended). Not evidence that
+    /// the area is out of reach.
+    MotionFailed(MotionEnd),
 }
 
 /// What the entry search found.
@@ -50,7 +54,7 @@ impl Run<'_> {
                     found.first = Some((p, line.family, reinserted));
                     break;
                 }
-                PassOutcome::Tip(_) | PassOutcome::Miss => {}
+                PassOutcome::Tip(_) | PassOutcome::Miss | PassOutcome::MotionFailed(_) => {}
                 PassOutcome::Grazed(p) => {
                     if found.grazed.is_none() && self.scale.accepts(area, &line, p.contact) {
                         found.grazed = Some(p);
@@ -82,8 +86,8 @@ impl Run<'_> {
         }
         // Start with the tip `approach_clearance_m` above the lid's line.
         let joint = line.on_lid - dir * (l + self.cfg.approach_clearance_m / dive);
-        if !self.go_to(lid, joint, angle_of(dir)) {
-            return (self.side_or_miss(), false);
+        if let Err(end) = self.go_to(lid, joint, angle_of(dir)) {
+            return (self.failed_or_side(end), false);
         }
         let mut ins = self.probe.insert(reach);
         let reinserts = if self.cfg.uses(Fallback::Reinsert) {
@@ -101,8 +105,16 @@ impl Run<'_> {
             reinserted = true;
         }
         if ins.end != MotionEnd::Contact {
-            return (self.side_or_miss(), reinserted);
+            let outcome = match ins.end {
+                MotionEnd::Timeout | MotionEnd::Blocked => self.failed_or_side(ins.end),
+                _ => {
+                    self.evidence.record(None);
+                    self.side_or_miss()
+                }
+            };
+            return (outcome, reinserted);
         }
+        self.evidence.record(None);
         let s = self.probe.sensors();
         if !s.in_contact() {
             return (
@@ -123,6 +135,19 @@ impl Run<'_> {
             ),
             _ => (self.side_or_miss(), reinserted),
         }
+    }
+
+    /// A motion of a pass failed (it ended `end`): the side contact it ended on, if any (that is
+    /// a touch of the surface, as [`Self::side_or_miss`]), else a failed pass. Either way the
+    /// pass counts in the evidence, as failed unless it touched.
+    fn failed_or_side(&mut self, end: MotionEnd) -> PassOutcome {
+        let outcome = match self.side_or_miss() {
+            PassOutcome::Miss => PassOutcome::MotionFailed(end),
+            side => side,
+        };
+        let failed = matches!(outcome, PassOutcome::MotionFailed(_));
+        self.evidence.record(failed.then_some(end));
+        outcome
     }
 
     /// The side contact nearest the tip, as the probe stands, if any.

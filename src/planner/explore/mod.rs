@@ -6,14 +6,16 @@
 //!
 //! Each part is one file: [`passes`] (the pass-line families, pure), `entry` (running them),
 //! `accept` (which contacts count), `bisection`, `cases` (the tracing cases as values),
-//! `trace` (tracing legs), `fallbacks`, `motion` (free motion) and `counted` (the probe
-//! wrapper that counts every primitive).
+//! `trace` (tracing legs), `fallbacks`, `motion` (free motion), `evidence` (a `W3` verdict
+//! rests on motions that happened) and `counted` (the probe wrapper that counts every
+//! primitive).
 
 mod accept;
 mod bisection;
 mod cases;
 mod counted;
 mod entry;
+mod evidence;
 mod fallbacks;
 mod motion;
 pub mod passes;
@@ -21,13 +23,15 @@ mod trace;
 
 use super::area::{Area, Posture};
 use super::config::{AreaOrder, Fallback, PlannerConfig};
-use super::exploration::{Exploration, FoundBy, Status};
+use super::exploration::{Exploration, FoundBy};
 use super::known;
+use super::reason::Reason;
 use super::regions::{GRegion, InitialPass, g_region, initial_pass};
 use crate::geometry::{Segment, Vec2};
 use crate::probe::{Probe, Sensors};
 use accept::Scale;
 use counted::Counted;
+use evidence::Evidence;
 use fallbacks::Rescue;
 use passes::{Entry, LineContext};
 
@@ -39,6 +43,8 @@ pub(super) struct Run<'a> {
     out: Exploration,
     /// Areas seen so far, by their ends, with how often each came back.
     seen: Vec<(Vec2, Vec2, usize)>,
+    /// The pass lines and re-approaches flown so far, and how many failed as motions.
+    evidence: Evidence,
 }
 
 /// Explore every lid `(A0, B0)` with `probe`; `eps` is the world's smoothness scale.
@@ -61,6 +67,7 @@ pub fn explore(
         },
         out,
         seen: Vec::new(),
+        evidence: Evidence::default(),
     };
     for &(a0, b0) in lids {
         let lid = Segment::new(a0, b0);
@@ -70,7 +77,8 @@ pub fn explore(
             if run.over_budget() || processed >= run.cfg.max_areas {
                 stack.push(area);
                 run.out.unknown.append(&mut stack);
-                run.out.status = Status::Incomplete;
+                let reason = run.budget_reason().unwrap_or(Reason::BudgetAreas);
+                run.out.stop_short(reason);
                 break;
             }
             processed += 1;
@@ -83,6 +91,7 @@ pub fn explore(
     out.counters.swings = c.swings;
     out.counters.traces = c.traces;
     out.counters.primitives = c.primitives;
+    out.counters.motion_failures = run.evidence.failures();
     out.postures = std::mem::take(&mut run.probe.postures);
     out
 }
@@ -110,8 +119,18 @@ impl Run<'_> {
     }
 
     fn over_budget(&self) -> bool {
-        self.probe.counts.primitives as usize >= self.cfg.max_primitives
-            || self.probe.sensors().time_s >= self.cfg.max_sim_time_s
+        self.budget_reason().is_some()
+    }
+
+    /// The primitive or simulated-time budget that has run out, if one has.
+    fn budget_reason(&self) -> Option<Reason> {
+        if self.probe.counts.primitives as usize >= self.cfg.max_primitives {
+            Some(Reason::BudgetPrimitives)
+        } else if self.probe.sensors().time_s >= self.cfg.max_sim_time_s {
+            Some(Reason::BudgetSimTime)
+        } else {
+            None
+        }
     }
 
     fn next_area(&self, stack: &mut Vec<Area>) -> Option<Area> {
@@ -146,6 +165,25 @@ impl Run<'_> {
     fn w3(&mut self, area: &Area) {
         self.out.w3.push([area.a, area.b]);
         self.out.counters.w3_verdicts += 1;
+    }
+
+    /// No pass or fallback entered `area`: `W3` if the motions flown for it since `before`
+    /// happened (the evidence rule) and no budget cut the search short; otherwise the area stays
+    /// unknown and the run is incomplete for that reason.
+    fn w3_on_evidence(&mut self, area: &Area, before: &Evidence) {
+        let lacking = self
+            .evidence
+            .since(before)
+            .lacking()
+            .or_else(|| self.budget_reason());
+        match lacking {
+            None => self.w3(area),
+            Some(reason) => {
+                self.out.unknown.push(*area);
+                self.out.counters.undecided += 1;
+                self.out.stop_short(reason);
+            }
+        }
     }
 
     /// Split `area` at `p` (a new known point) and queue both halves.
@@ -188,6 +226,7 @@ impl Run<'_> {
             entry,
             cfg: &cfg,
         };
+        let before = self.evidence;
         let found = self.enter(&ctx);
         let first = match found.first {
             Some((p, family, reinserted)) => {
@@ -214,7 +253,7 @@ impl Run<'_> {
                     }
                 }
                 let Some(p) = entered else {
-                    self.w3(&area);
+                    self.w3_on_evidence(&area, &before);
                     return;
                 };
                 p

@@ -52,14 +52,14 @@ impl Run<'_> {
     /// Move through `F` to put the end joint at `joint` with the probe at `angle`, the probe wholly
     /// above the lid's line at both ends: back out along the probe until the tip clears the lid
     /// line, rise until no turn can bring the tip below it, cross, turn, and come down. Everything
-    /// strictly above the lid's line is in `F` (the lid is an edge of the convex hull). Whether
-    /// every motion got where it was sent.
-    pub(super) fn go_to(&mut self, lid: Segment, joint: Vec2, angle: f64) -> bool {
+    /// strictly above the lid's line is in `F` (the lid is an edge of the convex hull). `Err`
+    /// with how the first motion that did not get where it was sent ended.
+    pub(super) fn go_to(&mut self, lid: Segment, joint: Vec2, angle: f64) -> Result<(), MotionEnd> {
         let l = self.probe_m();
         let clear = self.cfg.approach_clearance_m;
         let up = lid_up(lid);
         let height = |p: Vec2| (p - lid.a).dot(&up);
-        let mut ok = true;
+        let mut failed = None;
         // The get-clear ladder: retract along the probe until the tip is above the lid's line,
         // then rise along the lid's normal. A probe left lying almost flat after a trace may have
         // no room behind it, or its tip on a wall a rise drags it along: then rise without
@@ -80,8 +80,9 @@ impl Run<'_> {
             let after = s.joint_pos - s.probe_dir * retract;
             let high = after + up * (l + clear - height(after)).max(0.0);
             let end = self.probe.move_free(retract, high, s.probe_angle()).end;
-            ok = end == MotionEnd::Limit;
-            if ok {
+            // Only the last rung's failure counts: a later one may succeed.
+            failed = (end != MotionEnd::Limit).then_some(end);
+            if failed.is_none() {
                 break;
             }
         }
@@ -98,12 +99,17 @@ impl Run<'_> {
         let now = self.probe.sensors().joint_pos;
         let cruise = (l + clear).max(height(now));
         let over = entry + up * (cruise - height(entry)).max(0.0);
-        ok &= self.probe.move_free(0.0, over, angle).end == MotionEnd::Limit;
+        let mut moved = |end: MotionEnd| {
+            if end != MotionEnd::Limit {
+                failed.get_or_insert(end);
+            }
+        };
+        moved(self.probe.move_free(0.0, over, angle).end);
         if (entry - joint).norm() > 1e-9 {
-            ok &= self.probe.move_free(0.0, entry, angle).end == MotionEnd::Limit;
+            moved(self.probe.move_free(0.0, entry, angle).end);
         }
-        ok &= self.probe.move_free(0.0, joint, angle).end == MotionEnd::Limit;
-        ok
+        moved(self.probe.move_free(0.0, joint, angle).end);
+        failed.map_or(Ok(()), Err)
     }
 
     /// Put the tip back on the point of posture `d` with the probe along `t`: through `F` to
@@ -131,10 +137,14 @@ impl Run<'_> {
         } else {
             m.reapproach_back_m
         };
-        if !self.go_to(lid, d.contact - t * (l + back), angle_of(t)) {
+        if let Err(end) = self.go_to(lid, d.contact - t * (l + back), angle_of(t)) {
+            self.evidence.record(Some(end));
             return None;
         }
         let ins = self.probe.insert(back + tol);
+        let s = self.probe.sensors();
+        let stuck = matches!(ins.end, MotionEnd::Timeout | MotionEnd::Blocked) && !s.in_contact();
+        self.evidence.record(stuck.then_some(ins.end));
         let s = self.probe.sensors();
         if touch == Touch::MayGraze && ins.end == MotionEnd::Contact && !s.in_contact() {
             // The tip met the face at a grazing angle and slid off the preload: it is back at
