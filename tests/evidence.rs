@@ -178,7 +178,8 @@ fn failures_midway_leave_what_was_found_and_claim_no_more_w3() {
 
 #[test]
 fn budgets_end_a_run_with_their_reason() {
-    let cases: [(fn(&mut PlannerConfig), Reason); 3] = [
+    type Set = fn(&mut PlannerConfig);
+    let cases: [(Set, Reason); 3] = [
         (|c| c.max_primitives = 20, Reason::BudgetPrimitives),
         (|c| c.max_sim_time_s = 5.0, Reason::BudgetSimTime),
         (|c| c.max_areas = 1, Reason::BudgetAreas),

@@ -210,3 +210,47 @@ impl fmt::Display for Summary {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::batch::{RandomSpec, random_worlds};
+    use crate::eval::{Backend, RunSettings, run_world};
+    use crate::world::Family;
+
+    #[test]
+    fn non_complete_runs_are_grouped_by_reason() {
+        let world = random_worlds(RandomSpec {
+            count: 1,
+            family: Family::Pits,
+            seed: 3,
+        })
+        .remove(0);
+        let mut settings = RunSettings {
+            backend: Backend::Ideal,
+            ..RunSettings::default()
+        };
+        let done = run_world(&world, &settings).record;
+        assert_eq!((done.status, done.reason), (RunStatus::Complete, None));
+        settings.config.planner.max_primitives = 10;
+        let short = run_world(&world, &settings).record;
+        assert_eq!(short.status, RunStatus::Incomplete);
+        assert_eq!(short.reason, Some(Reason::BudgetPrimitives));
+        let mut old = short.clone();
+        old.reason = None;
+        let records = vec![done.clone(), short.clone(), short, old, done];
+        let s = Summary::of(&records, &SuccessCriteria::default());
+        assert_eq!(
+            s.reasons,
+            vec![
+                ("budget-primitives".to_string(), 2),
+                ("unstated".to_string(), 1)
+            ]
+        );
+        assert!(
+            s.to_string()
+                .contains("reasons          budget-primitives 2, unstated 1")
+        );
+        assert_eq!(reasons_line(&reasons(&records[..1])), "none");
+    }
+}

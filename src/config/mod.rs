@@ -65,6 +65,15 @@ impl Config {
     /// Check every field against its rule; the message names the field.
     pub fn validate(&self) -> Result<(), String> {
         self.rig.validate()?;
+        if self.rig.drive == crate::sim::Drive::Compliant {
+            // Measured: under the compliant gains the arm does not settle within a free move,
+            // every approach times out and a run explores nothing (README, "Configuration
+            // envelope"). The rig keeps the drive for its friction experiments.
+            return Err(
+                "field `rig.drive`: \"compliant\" is not for exploring (the arm does not settle at the end of a free move, so every approach times out); use \"stiff\" and set rig.stiff to try other gains"
+                    .to_string(),
+            );
+        }
         self.planner.validate()?;
         self.success.validate()?;
         let o = &self.oracle;

@@ -3,6 +3,17 @@
 use super::ProbeConfig;
 use serde::{Deserialize, Serialize};
 
+/// The largest time step the rig is validated at, seconds.
+pub const MAX_DT_S: f64 = 0.002;
+/// The smallest tracing torque `tau0` that keeps the tip on the surface, N·m.
+pub const MIN_TAU0_NM: f64 = 0.05;
+/// The largest probe radius the rig explores with, metres.
+pub const MAX_PROBE_RADIUS_M: f64 = 0.002;
+/// The slowest insertion that reaches the surface within a primitive's time budget, m/s.
+pub const MIN_INSERT_SPEED_MPS: f64 = 0.01;
+/// The fastest trace that follows the surface, m/s.
+pub const MAX_TRACE_SPEED_MPS: f64 = 0.3;
+
 /// A Cartesian impedance gain set for the end joint's position.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -160,6 +171,15 @@ impl RigConfig {
     /// Check every field; the message names the field and the rule.
     pub fn validate(&self) -> Result<(), String> {
         self.probe.validate()?;
+        // Sensed points lie up to the radius off the surface (the tactile sensor gives a
+        // contact's distance along the probe, not its side offset): a thicker probe misses the
+        // scoring tolerance max(eps, 1 mm) and the shape criterion.
+        if self.probe.radius_m > MAX_PROBE_RADIUS_M {
+            return Err(format!(
+                "field `rig.probe.radius_m`: {} exceeds {MAX_PROBE_RADIUS_M} m (the rig explores with a probe of radius up to 2 mm)",
+                self.probe.radius_m
+            ));
+        }
         let pos = |name: &str, v: f64| {
             if v.is_finite() && v > 0.0 {
                 Ok(())
@@ -207,9 +227,11 @@ impl RigConfig {
         pos("slip_threshold_mps", self.slip_threshold_mps)?;
         pos("contact_hz", self.contact_hz)?;
         pos("contact_damping_ratio", self.contact_damping_ratio)?;
-        if !(self.dt_s > 0.0 && self.dt_s <= 0.01) {
+        // Measured (README, "Configuration envelope"): at 3 ms and more the contacts get soft
+        // enough that the tip pushes and slides, moves time out and runs stall.
+        if !(self.dt_s > 0.0 && self.dt_s <= MAX_DT_S) {
             return Err(format!(
-                "field `rig.dt_s`: {} is outside 0 < dt_s <= 0.01 s",
+                "field `rig.dt_s`: {} is outside 0 < dt_s <= {MAX_DT_S} s (the rig is validated up to {MAX_DT_S} s)",
                 self.dt_s
             ));
         }
@@ -225,11 +247,32 @@ impl RigConfig {
         }
         pos("angle_kp_nm_per_rad", self.angle_kp_nm_per_rad)?;
         nonneg("angle_kd_nms_per_rad", self.angle_kd_nms_per_rad)?;
-        pos("tau0_nm", self.tau0_nm)?;
+        // Below MIN_TAU0_NM the tracing torque presses the tip with about the tactile
+        // threshold: traces keep losing the surface and runs end on the primitive budget.
+        if !(self.tau0_nm.is_finite() && self.tau0_nm >= MIN_TAU0_NM) {
+            return Err(format!(
+                "field `rig.tau0_nm`: {} is below {MIN_TAU0_NM} N·m (a smaller tracing torque does not keep the tip on the surface)",
+                self.tau0_nm
+            ));
+        }
         if self.tau0_nm > self.torque_limits_nm[2] {
             return Err(format!(
                 "field `rig.tau0_nm`: {} exceeds the end-joint torque limit {}",
                 self.tau0_nm, self.torque_limits_nm[2]
+            ));
+        }
+        // Measured: slower insertions run out of `primitive_timeout_s` before they reach the
+        // surface; faster traces overshoot what they follow and runs end on the area budget.
+        if self.insert_speed_mps.is_finite() && self.insert_speed_mps < MIN_INSERT_SPEED_MPS {
+            return Err(format!(
+                "field `rig.insert_speed_mps`: {} is below {MIN_INSERT_SPEED_MPS} m/s (slower insertions time out)",
+                self.insert_speed_mps
+            ));
+        }
+        if self.trace_speed_mps > MAX_TRACE_SPEED_MPS {
+            return Err(format!(
+                "field `rig.trace_speed_mps`: {} exceeds {MAX_TRACE_SPEED_MPS} m/s (faster traces overshoot the surface they follow)",
+                self.trace_speed_mps
             ));
         }
         for (name, v) in [
