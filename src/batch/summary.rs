@@ -3,7 +3,7 @@
 
 use super::{percentile, wilson_interval};
 use crate::config::SuccessCriteria;
-use crate::eval::{RunRecord, RunStatus};
+use crate::eval::{Reason, RunRecord, RunStatus};
 use serde::Serialize;
 use std::fmt;
 
@@ -26,6 +26,9 @@ pub struct Summary {
     pub diverged: u64,
     /// See `complete`.
     pub errors: u64,
+    /// The runs that are not complete, by reason (report order; `unstated` counts records
+    /// written before records carried a reason).
+    pub reasons: Vec<(String, u64)>,
     /// Coverage: mean, 5th percentile, minimum.
     pub coverage_mean: f64,
     /// See `coverage_mean`.
@@ -62,6 +65,42 @@ fn mean(v: &[f64]) -> f64 {
     }
 }
 
+/// The non-complete runs of `records` by reason, in [`Reason::ALL`] order, then `unstated`.
+pub fn reasons(records: &[RunRecord]) -> Vec<(String, u64)> {
+    let short = |r: &&RunRecord| r.status != RunStatus::Complete;
+    let mut out: Vec<(String, u64)> = Reason::ALL
+        .iter()
+        .map(|&k| {
+            let n = records
+                .iter()
+                .filter(short)
+                .filter(|r| r.reason == Some(k))
+                .count();
+            (k.name().to_string(), n as u64)
+        })
+        .collect();
+    let unstated = records
+        .iter()
+        .filter(short)
+        .filter(|r| r.reason.is_none())
+        .count();
+    out.push(("unstated".to_string(), unstated as u64));
+    out.retain(|&(_, n)| n > 0);
+    out
+}
+
+/// `reasons` as one line: `budget-sim-time 2, primitive-timeout 1` (`none` when empty).
+pub fn reasons_line(reasons: &[(String, u64)]) -> String {
+    if reasons.is_empty() {
+        return "none".to_string();
+    }
+    reasons
+        .iter()
+        .map(|(k, n)| format!("{k} {n}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 impl Summary {
     /// Summarise `records` under `success`.
     pub fn of(records: &[RunRecord], success: &SuccessCriteria) -> Summary {
@@ -86,6 +125,7 @@ impl Summary {
             incomplete: count(RunStatus::Incomplete),
             diverged: count(RunStatus::Diverged),
             errors: count(RunStatus::Error),
+            reasons: reasons(records),
             coverage_mean: mean(&coverage),
             coverage_p5: percentile(&coverage, 0.05),
             coverage_min: percentile(&coverage, 0.0),
@@ -105,7 +145,7 @@ impl Summary {
 
 impl fmt::Display for Summary {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let rows: [(&str, String); 10] = [
+        let rows: [(&str, String); 11] = [
             (
                 "runs",
                 format!(
@@ -113,6 +153,7 @@ impl fmt::Display for Summary {
                     self.runs, self.complete, self.incomplete, self.diverged, self.errors
                 ),
             ),
+            ("reasons", reasons_line(&self.reasons)),
             (
                 "success",
                 format!(
@@ -167,5 +208,49 @@ impl fmt::Display for Summary {
             writeln!(f, "  {k:<16} {v}")?;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::batch::{RandomSpec, random_worlds};
+    use crate::eval::{Backend, RunSettings, run_world};
+    use crate::world::Family;
+
+    #[test]
+    fn non_complete_runs_are_grouped_by_reason() {
+        let world = random_worlds(RandomSpec {
+            count: 1,
+            family: Family::Pits,
+            seed: 3,
+        })
+        .remove(0);
+        let mut settings = RunSettings {
+            backend: Backend::Ideal,
+            ..RunSettings::default()
+        };
+        let done = run_world(&world, &settings).record;
+        assert_eq!((done.status, done.reason), (RunStatus::Complete, None));
+        settings.config.planner.max_primitives = 10;
+        let short = run_world(&world, &settings).record;
+        assert_eq!(short.status, RunStatus::Incomplete);
+        assert_eq!(short.reason, Some(Reason::BudgetPrimitives));
+        let mut old = short.clone();
+        old.reason = None;
+        let records = vec![done.clone(), short.clone(), short, old, done];
+        let s = Summary::of(&records, &SuccessCriteria::default());
+        assert_eq!(
+            s.reasons,
+            vec![
+                ("budget-primitives".to_string(), 2),
+                ("unstated".to_string(), 1)
+            ]
+        );
+        assert!(
+            s.to_string()
+                .contains("reasons          budget-primitives 2, unstated 1")
+        );
+        assert_eq!(reasons_line(&reasons(&records[..1])), "none");
     }
 }
