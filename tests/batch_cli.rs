@@ -5,29 +5,8 @@ mod common;
 
 use common::{run, text};
 
-use serde_json::Value;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output};
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("pullsense-test-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-/// The records of a results file, without the wall time (the one field allowed to differ).
-fn records(path: &Path) -> Vec<Value> {
-    std::fs::read_to_string(path)
-        .unwrap()
-        .lines()
-        .map(|l| {
-            let mut v: Value = serde_json::from_str(l).unwrap();
-            v.as_object_mut().unwrap().remove("wall_time_s");
-            v
-        })
-        .collect()
-}
 
 const WORLDS: &str = "random:6:mixed@30";
 
@@ -58,11 +37,14 @@ fn batch(out: &Path, extra: &[&str]) -> Output {
 
 #[test]
 fn records_are_the_same_whatever_the_thread_count() {
-    let dir = scratch("threads");
+    let dir = common::scratch("threads");
     let (a, b) = (dir.join("one.jsonl"), dir.join("two.jsonl"));
     let out = batch(&a, &["--threads", "1"]);
     batch(&b, &["--threads", "2"]);
-    let (ra, rb) = (records(&a), records(&b));
+    let (ra, rb) = (
+        common::records_without_wall_time(&a),
+        common::records_without_wall_time(&b),
+    );
     assert_eq!(ra.len(), 7);
     assert_eq!(ra, rb);
     for (i, r) in ra.iter().enumerate() {
@@ -88,7 +70,7 @@ fn records_are_the_same_whatever_the_thread_count() {
 
 #[test]
 fn resume_finishes_a_killed_batch_with_every_world_once() {
-    let dir = scratch("resume");
+    let dir = common::scratch("resume");
     let full = dir.join("full.jsonl");
     batch(&full, &[]);
     let all = std::fs::read_to_string(&full).unwrap();
@@ -107,7 +89,10 @@ fn resume_finishes_a_killed_batch_with_every_world_once() {
         "{}",
         text(&out.stderr)
     );
-    assert_eq!(records(&cut), records(&full));
+    assert_eq!(
+        common::records_without_wall_time(&cut),
+        common::records_without_wall_time(&full)
+    );
 
     // A real kill: stop the process once the first record is on disk, then resume.
     let killed = dir.join("killed.jsonl");
@@ -133,12 +118,15 @@ fn resume_finishes_a_killed_batch_with_every_world_once() {
     child.kill().unwrap();
     child.wait().unwrap();
     batch(&killed, &["--resume"]);
-    assert_eq!(records(&killed), records(&full));
+    assert_eq!(
+        common::records_without_wall_time(&killed),
+        common::records_without_wall_time(&full)
+    );
 }
 
 #[test]
 fn an_existing_file_is_not_overwritten_by_accident() {
-    let dir = scratch("refuse");
+    let dir = common::scratch("refuse");
     let f = dir.join("r.jsonl");
     batch(&f, &[]);
     let o = run(&[
@@ -185,7 +173,7 @@ fn an_existing_file_is_not_overwritten_by_accident() {
 
 #[test]
 fn a_run_that_fails_is_a_record_and_the_exit_code_says_so() {
-    let dir = scratch("fail");
+    let dir = common::scratch("fail");
     // Links too short to reach any lid: every rig fails to build, and the batch carries on.
     let cfg = dir.join("short.toml");
     std::fs::write(
@@ -204,7 +192,7 @@ fn a_run_that_fails_is_a_record_and_the_exit_code_says_so() {
         f.to_str().unwrap(),
     ]);
     assert_eq!(o.status.code(), Some(1), "{}", text(&o.stderr));
-    let r = records(&f);
+    let r = common::records_without_wall_time(&f);
     assert_eq!(r.len(), 2);
     assert!(
         r.iter()
@@ -234,7 +222,7 @@ fn sweep(extra: &[&str]) -> Output {
 
 #[test]
 fn a_sweep_writes_rows_a_plot_and_the_recommended_band() {
-    let dir = scratch("sweep");
+    let dir = common::scratch("sweep");
     let (csv, svg) = (dir.join("s.csv"), dir.join("s.svg"));
     let o = sweep(&[
         "--out",

@@ -4,14 +4,7 @@
 mod common;
 
 use common::{run, text};
-use std::path::{Path, PathBuf};
-
-fn scratch() -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("compare_cli");
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use std::path::Path;
 
 fn batch(out: &Path, worlds: &str, extra: &[&str]) {
     let mut args = vec![
@@ -53,7 +46,7 @@ fn compare(args: &[&str]) -> (Option<i32>, String, String) {
 
 #[test]
 fn compare_judges_batches() {
-    let dir = scratch();
+    let dir = common::scratch("compare");
     let p = |n: &str| dir.join(n).to_str().unwrap().to_string();
     // Two runs of the same batch (another thread count): no difference, exit 0.
     batch(

@@ -7,13 +7,6 @@ use common::{root, run, text};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
 /// The browser, or a failure saying how to get it (never a silent skip).
 fn chromium() -> PathBuf {
     let candidates = [
@@ -55,7 +48,7 @@ fn browse(page: &Path, hash: &str, extra: &[&str]) -> std::process::Output {
 
 #[test]
 fn the_physics_page_works_in_headless_chromium() {
-    let dir = scratch("replay_page");
+    let dir = common::scratch("replay_page");
     let page = dir.join("v-groove.html");
     let world = root().join("worlds/v-groove.toml");
     let out = run(&[
@@ -129,7 +122,7 @@ fn the_physics_page_works_in_headless_chromium() {
 
 #[test]
 fn replay_reproduces_a_physics_record_and_refuses_one_it_does_not() {
-    let dir = scratch("replay_cmd");
+    let dir = common::scratch("replay_cmd");
     let results = dir.join("b.jsonl");
     let world = root().join("worlds/v-groove.toml");
     let out = run(&[

@@ -9,13 +9,6 @@ use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("pullsense-shard-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
 /// Run the binary from the repository root, without any Slurm variable of the caller's.
 fn pullsense(args: &[&str]) -> Output {
     let mut c = Command::new(env!("CARGO_BIN_EXE_pullsense"));
@@ -37,19 +30,6 @@ fn refused(o: &Output, needles: &[&str]) {
     for n in needles {
         assert!(err.contains(n), "`{n}` not in: {err}");
     }
-}
-
-/// The records of a results file, without the wall time (the one field allowed to differ).
-fn records(path: &Path) -> Vec<Value> {
-    std::fs::read_to_string(path)
-        .unwrap()
-        .lines()
-        .map(|l| {
-            let mut v: Value = serde_json::from_str(l).unwrap();
-            v.as_object_mut().unwrap().remove("wall_time_s");
-            v
-        })
-        .collect()
 }
 
 fn s(p: &Path) -> &str {
@@ -94,19 +74,19 @@ fn merge(out: &Path, files: &[&Path]) -> Output {
 
 #[test]
 fn sharded_batches_merge_to_the_unsharded_records() {
-    let dir = scratch("batch");
+    let dir = common::scratch("batch");
     let whole = dir.join("whole.jsonl");
     ok(&batch(&whole, &[]));
     let parts = shards(&dir, 3, &[]);
     for (k, f) in parts.iter().enumerate() {
-        let idx: Vec<u64> = records(f)
+        let idx: Vec<u64> = common::records_without_wall_time(f)
             .iter()
             .map(|r| r["index"].as_u64().unwrap())
             .collect();
         let want: Vec<u64> = (0..7).filter(|i| i % 3 == k as u64).collect();
         assert_eq!(idx, want, "shard {} holds index K-1 mod N", k + 1);
         assert!(
-            records(f)
+            common::records_without_wall_time(f)
                 .iter()
                 .all(|r| r["batch"]["shard"] == format!("{}/3", k + 1))
         );
@@ -115,14 +95,21 @@ fn sharded_batches_merge_to_the_unsharded_records() {
     let o = merge(&merged, &[&parts[2], &parts[0], &parts[1]]);
     ok(&o);
     assert!(text(&o.stdout).contains("7 runs from 3 files (3 shards)"));
-    assert_eq!(records(&merged), records(&whole), "merged = unsharded");
-    assert_eq!(records(&merged)[0]["batch"]["shard"], "1/1");
+    assert_eq!(
+        common::records_without_wall_time(&merged),
+        common::records_without_wall_time(&whole),
+        "merged = unsharded"
+    );
+    assert_eq!(
+        common::records_without_wall_time(&merged)[0]["batch"]["shard"],
+        "1/1"
+    );
     // The merged file is the unsharded batch's results file: resuming it has nothing to do.
     let o = batch(&merged, &["--resume"]);
     ok(&o);
     assert!(text(&o.stderr).contains("7 of 7 runs already done"));
     // More shards than runs leave some empty; they still merge.
-    let many = scratch("batch-many");
+    let many = common::scratch("batch-many");
     let mut files: Vec<PathBuf> = Vec::new();
     for k in 1..=9 {
         let f = many.join(format!("s{k}.jsonl"));
@@ -132,7 +119,10 @@ fn sharded_batches_merge_to_the_unsharded_records() {
     let refs: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
     let merged9 = many.join("m.jsonl");
     ok(&merge(&merged9, &refs));
-    assert_eq!(records(&merged9), records(&whole));
+    assert_eq!(
+        common::records_without_wall_time(&merged9),
+        common::records_without_wall_time(&whole)
+    );
 }
 
 /// The sweep of these tests: 2 friction settings × 2 torques over 3 worlds, ideal, plus `extra`.
@@ -166,7 +156,7 @@ fn csv_rows(path: &Path) -> Vec<String> {
 
 #[test]
 fn sharded_sweeps_merge_to_the_unsharded_sweep() {
-    let dir = scratch("sweep");
+    let dir = common::scratch("sweep");
     let (csv, svg) = (dir.join("one.csv"), dir.join("one.svg"));
     let one = sweep(&["--out", s(&csv), "--plot", s(&svg)]);
     ok(&one);
@@ -181,7 +171,10 @@ fn sharded_sweeps_merge_to_the_unsharded_sweep() {
     let merged = dir.join("merged.jsonl");
     let refs: Vec<&Path> = files.iter().rev().map(PathBuf::as_path).collect();
     ok(&merge(&merged, &refs));
-    assert_eq!(records(&merged), records(&dir.join("one.runs.jsonl")));
+    assert_eq!(
+        common::records_without_wall_time(&merged),
+        common::records_without_wall_time(&dir.join("one.runs.jsonl"))
+    );
     let (csv2, svg2) = (dir.join("two.csv"), dir.join("two.svg"));
     let two = sweep(&[
         "--from-runs",
@@ -240,7 +233,7 @@ fn sharded_sweeps_merge_to_the_unsharded_sweep() {
 
 #[test]
 fn merge_refuses_anything_but_every_index_of_one_batch_once() {
-    let dir = scratch("refuse");
+    let dir = common::scratch("refuse");
     let p = shards(&dir, 3, &[]);
     let out = dir.join("m.jsonl");
     let name = |f: &Path| f.file_name().unwrap().to_str().unwrap().to_string();
@@ -284,7 +277,7 @@ fn merge_refuses_anything_but_every_index_of_one_batch_once() {
     );
 
     // Shards of other batches: another seed, other worlds, another split.
-    let seed = scratch("refuse-seed");
+    let seed = common::scratch("refuse-seed");
     let q = shards(&seed, 3, &["--seed", "5"]);
     refused(
         &merge(&out, &[&p[0], &q[1], &p[2]]),
@@ -338,7 +331,7 @@ fn merge_refuses_anything_but_every_index_of_one_batch_once() {
 
 #[test]
 fn shard_slurm_reads_the_array_variables_or_says_which_is_missing() {
-    let dir = scratch("slurm");
+    let dir = common::scratch("slurm");
     let f = dir.join("s.jsonl");
     refused(
         &batch(&f, &["--shard", "slurm"]),
@@ -366,17 +359,20 @@ fn shard_slurm_reads_the_array_variables_or_says_which_is_missing() {
         .output()
         .unwrap();
     ok(&o);
-    let idx: Vec<u64> = records(&f)
+    let idx: Vec<u64> = common::records_without_wall_time(&f)
         .iter()
         .map(|r| r["index"].as_u64().unwrap())
         .collect();
     assert_eq!(idx, vec![1, 4]);
-    assert_eq!(records(&f)[0]["batch"]["shard"], "2/3");
+    assert_eq!(
+        common::records_without_wall_time(&f)[0]["batch"]["shard"],
+        "2/3"
+    );
 }
 
 #[test]
 fn a_shard_resumes_and_refuses_another_shards_file() {
-    let dir = scratch("resume");
+    let dir = common::scratch("resume");
     let full = dir.join("full.jsonl");
     ok(&batch(&full, &["--shard", "1/2"]));
     let lines: Vec<String> = std::fs::read_to_string(&full)
@@ -396,7 +392,10 @@ fn a_shard_resumes_and_refuses_another_shards_file() {
         "{}",
         text(&o.stderr)
     );
-    assert_eq!(records(&cut), records(&full));
+    assert_eq!(
+        common::records_without_wall_time(&cut),
+        common::records_without_wall_time(&full)
+    );
     // Resuming it as another shard, or unsharded, is refused: its records are shard 1/2's.
     refused(
         &batch(&cut, &["--shard", "2/2", "--resume"]),
