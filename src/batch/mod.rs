@@ -8,7 +8,9 @@
 //! merge back into the one batch's (`merge.rs`) or are refused.
 
 mod ablation;
+mod band;
 mod compare;
+mod jam_map;
 mod job;
 mod merge;
 mod paired;
@@ -16,14 +18,17 @@ mod runner;
 mod shard;
 mod spec;
 mod stats;
+mod stick_slip;
 mod summary;
 mod sweep;
 mod tag;
 
 pub use ablation::{AblationRow, Variant, ablation_rows, same_result, variants};
+pub use band::{BAND_TOLERANCE, Band, recommend_bands};
 pub use compare::{
     CompareConfig, Comparison, Figure, FigureVerdict, Flip, SuccessVerdict, compare,
 };
+pub use jam_map::{JAM_MAP_STRATEGIES, JamCell, JamMap, JamPanel, jam_boundary};
 pub use job::{BatchJob, BatchRecord};
 pub use merge::{MergeError, ShardFile, merge_shards};
 pub use paired::{Interval, binomial_half_cdf, mcnemar_exact, paired_bootstrap};
@@ -31,6 +36,9 @@ pub use runner::run_batch;
 pub use shard::{Shard, SlurmArrayEnv};
 pub use spec::{RandomSpec, random_worlds};
 pub use stats::{percentile, round_sig, wilson_interval};
+pub use stick_slip::{StickSlipLine, stick_slip_lines};
 pub use summary::{Summary, reasons, reasons_line};
-pub use sweep::{Band, GridPoint, SweepRow, parse_list, recommend_bands, settings, sweep_rows};
+pub use sweep::{
+    GridPoint, Setting, SweepRow, drive_name, parse_drive, parse_list, settings, sweep_rows,
+};
 pub use tag::BatchTag;

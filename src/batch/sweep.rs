@@ -1,22 +1,47 @@
-//! Sweeps: a grid of friction settings and reference torques over a set of worlds, one summary
-//! row per grid point, and the recommended `tau0` band per friction setting.
+//! Sweeps: a grid of strategies, drives, friction settings, leans and reference torques over a
+//! set of worlds, and one summary row per grid point.
 
 use super::{BatchRecord, Summary, round_sig};
-use crate::config::SuccessCriteria;
+use crate::config::{Drive, SuccessCriteria};
 use crate::eval::{RunRecord, Strategy};
 use serde::{Deserialize, Serialize};
 
-/// One grid point.
+/// One grid point. A sweep's grid runs in this nesting order, outermost first: strategy, drive,
+/// friction setting `(mu_s, mu_k)`, lean, `tau0` (so grid point `p` holds the runs with index
+/// `p · worlds + w`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct GridPoint {
     /// The planner.
     pub strategy: Strategy,
+    /// The rig's Cartesian gain set.
+    pub drive: Drive,
     /// Static friction.
     pub mu_s: f64,
     /// Kinetic friction.
     pub mu_k: f64,
+    /// The planner's tracing lean (`PlannerConfig::lean_rad`), degrees: the angle between the
+    /// end joint's velocity and the probe while tracing. `naive` does not read it (its point
+    /// carries the config's value).
+    pub lean_deg: f64,
     /// Reference torque, N·m.
     pub tau0: f64,
+}
+
+/// A drive's name in CSV rows and reports (`stiff`, `compliant`), as in the config file.
+pub fn drive_name(drive: Drive) -> &'static str {
+    match drive {
+        Drive::Stiff => "stiff",
+        Drive::Compliant => "compliant",
+    }
+}
+
+/// Parse a drive name (`stiff` or `compliant`).
+pub fn parse_drive(text: &str) -> Result<Drive, String> {
+    match text.trim() {
+        "stiff" => Ok(Drive::Stiff),
+        "compliant" => Ok(Drive::Compliant),
+        other => Err(format!("`{other}` is neither stiff nor compliant")),
+    }
 }
 
 /// Parse `a,b,c` or `START:STOP:N` (N evenly spaced values, both ends included).
@@ -68,6 +93,10 @@ pub struct SweepRow {
     pub mu_k: f64,
     /// Reference torque, N·m.
     pub tau0: f64,
+    /// Tracing lean, degrees (see [`GridPoint::lean_deg`]).
+    pub lean_deg: f64,
+    /// `stiff` or `compliant`.
+    pub drive: String,
     /// Runs at this point.
     pub runs: u64,
     /// Successful runs.
@@ -92,8 +121,47 @@ pub struct SweepRow {
     pub stick_slip_mean: f64,
     /// Mean simulated time per run, seconds.
     pub sim_time_mean_s: f64,
+    // A new per-run column goes here, before the wall time (set in `sweep_rows`): the wall
+    // time stays the last column, the one allowed to differ between two runs of a sweep.
     /// Mean wall time per run, seconds.
     pub wall_time_mean_s: f64,
+}
+
+/// The setting a recommended band is over: everything but `tau0` and the lean.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Setting {
+    /// The strategy.
+    pub strategy: String,
+    /// Static friction.
+    pub mu_s: f64,
+    /// Kinetic friction.
+    pub mu_k: f64,
+    /// The drive.
+    pub drive: String,
+}
+
+impl SweepRow {
+    /// The band this row belongs to.
+    pub fn setting(&self) -> Setting {
+        Setting {
+            strategy: self.strategy.clone(),
+            mu_s: self.mu_s,
+            mu_k: self.mu_k,
+            drive: self.drive.clone(),
+        }
+    }
+}
+
+/// The settings of `rows`, in order of first appearance.
+pub fn settings(rows: &[SweepRow]) -> Vec<Setting> {
+    let mut out: Vec<Setting> = Vec::new();
+    for r in rows {
+        let key = r.setting();
+        if !out.contains(&key) {
+            out.push(key);
+        }
+    }
+    out
 }
 
 /// The rows of a sweep: `records` hold index `p · worlds + w` for grid point `p` and world `w`.
@@ -119,6 +187,8 @@ pub fn sweep_rows(
                 mu_s: g.mu_s,
                 mu_k: g.mu_k,
                 tau0: g.tau0,
+                lean_deg: g.lean_deg,
+                drive: drive_name(g.drive).to_string(),
                 runs: s.runs,
                 successes: s.successes,
                 success_rate: s.success_rate,
@@ -137,72 +207,36 @@ pub fn sweep_rows(
         .collect()
 }
 
-/// The recommended reference torques of one strategy and friction setting.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Band {
-    /// The strategy.
-    pub strategy: String,
-    /// Static friction.
-    pub mu_s: f64,
-    /// Kinetic friction.
-    pub mu_k: f64,
-    /// Best success rate over the `tau0` values tried.
-    pub best_rate: f64,
-    /// The `tau0` values whose success is within 2 points of the best, ascending.
-    pub tau0_within: Vec<f64>,
-    /// The fastest of them (least mean simulated time per run, which is deterministic).
-    pub fastest_tau0: f64,
-    /// Its mean simulated time per run, seconds.
-    pub fastest_sim_time_s: f64,
-}
-
-/// Success within this of the best counts as as good (2 percentage points).
-pub const BAND_TOLERANCE: f64 = 0.02;
-
-/// The `(strategy, mu_s, mu_k)` settings of `rows`, in order of first appearance.
-pub fn settings(rows: &[SweepRow]) -> Vec<(String, f64, f64)> {
-    let mut out: Vec<(String, f64, f64)> = Vec::new();
-    for r in rows {
-        let key = (r.strategy.clone(), r.mu_s, r.mu_k);
-        if !out.contains(&key) {
-            out.push(key);
-        }
+/// A row of 10 successful runs at a grid point, for the tests of what is made of rows.
+#[cfg(test)]
+pub(crate) fn test_row(
+    strategy: &str,
+    drive: &str,
+    (mu_s, mu_k): (f64, f64),
+    lean_deg: f64,
+    tau0: f64,
+) -> SweepRow {
+    SweepRow {
+        strategy: strategy.to_string(),
+        mu_s,
+        mu_k,
+        tau0,
+        lean_deg,
+        drive: drive.to_string(),
+        runs: 10,
+        successes: 10,
+        success_rate: 1.0,
+        success_lo: 0.7,
+        success_hi: 1.0,
+        coverage_mean: 1.0,
+        coverage_p5: 1.0,
+        shape_error_max_m: 0.0,
+        pushing_slide_mean_m: 0.0,
+        jams_mean: 0.0,
+        stick_slip_mean: 0.0,
+        sim_time_mean_s: 100.0,
+        wall_time_mean_s: 1.0,
     }
-    out
-}
-
-/// Per strategy and friction setting (in order of first appearance): the `tau0` values within
-/// [`BAND_TOLERANCE`] of the best success rate, and the fastest of them.
-pub fn recommend_bands(rows: &[SweepRow]) -> Vec<Band> {
-    settings(rows)
-        .into_iter()
-        .filter_map(|(strategy, mu_s, mu_k)| {
-            let mut mine: Vec<&SweepRow> = rows
-                .iter()
-                .filter(|r| {
-                    r.strategy == strategy && r.mu_s == mu_s && r.mu_k == mu_k && r.runs > 0
-                })
-                .collect();
-            mine.sort_by(|a, b| a.tau0.total_cmp(&b.tau0));
-            let best = mine.iter().map(|r| r.success_rate).fold(f64::NAN, f64::max);
-            let good: Vec<&&SweepRow> = mine
-                .iter()
-                .filter(|r| r.success_rate >= best - BAND_TOLERANCE - 1e-12)
-                .collect();
-            let fastest = good
-                .iter()
-                .min_by(|a, b| a.sim_time_mean_s.total_cmp(&b.sim_time_mean_s))?;
-            Some(Band {
-                strategy,
-                mu_s,
-                mu_k,
-                best_rate: best,
-                tau0_within: good.iter().map(|r| r.tau0).collect(),
-                fastest_tau0: fastest.tau0,
-                fastest_sim_time_s: fastest.sim_time_mean_s,
-            })
-        })
-        .collect()
 }
 
 #[cfg(test)]
@@ -232,43 +266,11 @@ mod tests {
         }
     }
 
-    fn row(mu: f64, tau0: f64, rate: f64, sim: f64) -> SweepRow {
-        SweepRow {
-            strategy: "pulling".to_string(),
-            mu_s: mu,
-            mu_k: mu,
-            tau0,
-            runs: 10,
-            successes: (rate * 10.0) as u64,
-            success_rate: rate,
-            success_lo: 0.0,
-            success_hi: 1.0,
-            coverage_mean: 1.0,
-            coverage_p5: 1.0,
-            shape_error_max_m: 0.0,
-            pushing_slide_mean_m: 0.0,
-            jams_mean: 0.0,
-            stick_slip_mean: 0.0,
-            sim_time_mean_s: sim,
-            wall_time_mean_s: sim / 100.0,
-        }
-    }
-
     #[test]
-    fn band_is_within_two_points_and_fastest_wins() {
-        let rows = vec![
-            row(0.5, 0.1, 0.80, 50.0),
-            row(0.5, 0.2, 0.97, 60.0),
-            row(0.5, 0.3, 0.99, 70.0),
-            row(0.5, 0.4, 0.90, 10.0),
-            row(0.9, 0.2, 0.50, 30.0),
-            row(0.9, 0.3, 0.50, 20.0),
-        ];
-        let b = recommend_bands(&rows);
-        assert_eq!(b.len(), 2);
-        assert_eq!(b[0].tau0_within, vec![0.2, 0.3]);
-        assert_eq!(b[0].fastest_tau0, 0.2);
-        assert_eq!(b[1].tau0_within, vec![0.2, 0.3]);
-        assert_eq!(b[1].fastest_tau0, 0.3);
+    fn drives_parse_and_name() {
+        for d in [Drive::Stiff, Drive::Compliant] {
+            assert_eq!(parse_drive(drive_name(d)), Ok(d));
+        }
+        assert!(parse_drive("soft").is_err());
     }
 }

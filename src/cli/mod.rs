@@ -16,6 +16,8 @@ mod rig_cmd;
 mod run_cmd;
 mod shard_flag;
 mod sweep_cmd;
+mod sweep_grid;
+mod sweep_report;
 mod world_cmd;
 mod world_spec;
 
@@ -46,7 +48,8 @@ enum Command {
     Batch(batch_cmd::BatchArgs),
     /// Re-run one record of a results file, check it reproduces, and write its replay page.
     Replay(replay_cmd::ReplayArgs),
-    /// Sweep friction × reference torque over worlds: CSV, plot, and the recommended tau0 band.
+    /// Sweep strategy × drive × friction × lean × reference torque over worlds: CSV, plots, and the
+    /// recommended tau0 and lean band.
     Sweep(sweep_cmd::SweepArgs),
     /// Leave each named planner rule out in turn and compare with the full planner.
     Ablate(ablate_cmd::AblateArgs),

@@ -104,4 +104,5 @@ pub fn flag_names(message: &str) -> String {
         .replace("rig.mu_s", "--mu-s")
         .replace("rig.mu_k", "--mu-k")
         .replace("rig.tau0_nm", "--tau0")
+        .replace("rig.drive", "--drive")
 }

@@ -6,7 +6,7 @@
 mod success;
 
 pub use crate::planner::{AreaOrder, Fallback, PassFamily, PlannerConfig};
-pub use crate::sim::ProbeConfig;
+pub use crate::sim::{Drive, ProbeConfig};
 pub use success::SuccessCriteria;
 
 use crate::oracle::OracleConfig;

@@ -4,16 +4,20 @@
 
 mod arm_view;
 mod exploration_view;
+mod jam_map_plot;
 mod replay_data;
 mod replay_page;
+mod stick_slip_plot;
 mod svg;
 mod sweep_plot;
 mod world_view;
 
 pub use arm_view::render_arm;
 pub use exploration_view::render_exploration;
+pub use jam_map_plot::{render_jam_map, success_colour};
 pub use replay_data::{PageConfig, page_data, thin};
 pub use replay_page::render_replay;
+pub use stick_slip_plot::render_stick_slip;
 pub use svg::{Style, SvgCanvas};
 pub use sweep_plot::render_sweep;
 pub use world_view::{WorldPalette, draw_world, legend, render_world};

@@ -1,10 +1,10 @@
 //! The sweep picture: success rate (with its 95% interval) and simulated time per run against
-//! `tau0`, one line per friction setting.
+//! `tau0`, one line per strategy, friction setting, drive and lean.
 
-use crate::batch::{SweepRow, settings};
+use crate::batch::{Setting, SweepRow, settings};
 use plotters::prelude::*;
 
-const PALETTE: [RGBColor; 8] = [
+pub(super) const PALETTE: [RGBColor; 8] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
@@ -33,7 +33,9 @@ fn draw(root: &Area<'_>, rows: &[SweepRow], title: &str) -> Result<(), Box<dyn s
     root.fill(&WHITE)?;
     let root = root.titled(title, ("sans-serif", 20))?;
     let (top, bottom) = root.split_vertically(400);
-    let settings = settings(rows);
+    let settings = lines(rows);
+    let leans = distinct(rows.iter().map(|r| r.lean_deg));
+    let drives = distinct(rows.iter().map(|r| r.drive.clone()));
     let (t_lo, t_hi) = rows
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), r| {
@@ -48,10 +50,10 @@ fn draw(root: &Area<'_>, rows: &[SweepRow], title: &str) -> Result<(), Box<dyn s
         .fold(0.0, f64::max)
         .max(1.0)
         * 1.1;
-    let series = |key: &(String, f64, f64)| {
+    let series = |key: &(Setting, f64)| {
         let mut v: Vec<&SweepRow> = rows
             .iter()
-            .filter(|r| r.strategy == key.0 && (r.mu_s, r.mu_k) == (key.1, key.2) && r.runs > 0)
+            .filter(|r| r.setting() == key.0 && r.lean_deg == key.1 && r.runs > 0)
             .collect();
         v.sort_by(|a, b| a.tau0.total_cmp(&b.tau0));
         v
@@ -75,7 +77,7 @@ fn draw(root: &Area<'_>, rows: &[SweepRow], title: &str) -> Result<(), Box<dyn s
                 pts.iter().map(|r| (r.tau0, r.success_rate)),
                 c.stroke_width(2),
             ))?
-            .label(format!("{} mu_s {} mu_k {}", key.0, key.1, key.2))
+            .label(label(key, drives.len() > 1, leans.len() > 1))
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
         chart.draw_series(pts.iter().map(|r| {
             ErrorBar::new_vertical(r.tau0, r.success_lo, r.success_rate, r.success_hi, c, 6)
@@ -115,4 +117,39 @@ fn draw(root: &Area<'_>, rows: &[SweepRow], title: &str) -> Result<(), Box<dyn s
         )?;
     }
     Ok(())
+}
+
+/// The lines: each setting with each of its leans, in order of first appearance.
+fn lines(rows: &[SweepRow]) -> Vec<(Setting, f64)> {
+    let mut out = Vec::new();
+    for s in settings(rows) {
+        for r in rows.iter().filter(|r| r.setting() == s) {
+            if !out.contains(&(s.clone(), r.lean_deg)) {
+                out.push((s.clone(), r.lean_deg));
+            }
+        }
+    }
+    out
+}
+
+fn distinct<T: PartialEq>(values: impl Iterator<Item = T>) -> Vec<T> {
+    let mut out = Vec::new();
+    for v in values {
+        if !out.contains(&v) {
+            out.push(v);
+        }
+    }
+    out
+}
+
+/// A line's legend: the drive and the lean only when the sweep has more than one of them.
+fn label((s, lean): &(Setting, f64), drive: bool, lean_too: bool) -> String {
+    let mut out = format!("{} mu_s {} mu_k {}", s.strategy, s.mu_s, s.mu_k);
+    if drive {
+        out += &format!(" {}", s.drive);
+    }
+    if lean_too {
+        out += &format!(" lean {lean}°");
+    }
+    out
 }

@@ -1,0 +1,73 @@
+//! The stick-slip picture: stick-slip cycles per run against `mu_s − mu_k`, one line per
+//! (strategy, drive).
+
+use super::sweep_plot::PALETTE;
+use crate::batch::StickSlipLine;
+use plotters::prelude::*;
+
+/// Draw `lines` as an SVG document; `title` goes on top.
+pub fn render_stick_slip(lines: &[StickSlipLine], title: &str) -> Result<String, String> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (900, 480)).into_drawing_area();
+        draw(&root, lines, title).map_err(|e| format!("drawing the stick-slip plot: {e}"))?;
+        root.present()
+            .map_err(|e| format!("drawing the stick-slip plot: {e}"))?;
+    }
+    Ok(svg)
+}
+
+type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
+
+fn draw(
+    root: &Area<'_>,
+    lines: &[StickSlipLine],
+    title: &str,
+) -> Result<(), Box<dyn std::error::Error>> {
+    root.fill(&WHITE)?;
+    let root = root.titled(title, ("sans-serif", 20))?;
+    let pts = || lines.iter().flat_map(|l| l.points.iter().copied());
+    let (g_lo, g_hi) = pts().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (g, _)| {
+        (a.min(g), b.max(g))
+    });
+    let (g_lo, g_hi) = if g_lo.is_finite() {
+        (g_lo, g_hi)
+    } else {
+        (0.0, 0.0)
+    };
+    let pad = ((g_hi - g_lo) * 0.05).max(0.01);
+    let y_hi = pts()
+        .map(|(_, e)| e)
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max)
+        .max(1.0)
+        * 1.1;
+    let mut chart = ChartBuilder::on(&root)
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d((g_lo - pad)..(g_hi + pad), 0.0..y_hi)?;
+    chart
+        .configure_mesh()
+        .x_desc("mu_s − mu_k (static minus kinetic friction)")
+        .y_desc("stick-slip cycles per run")
+        .draw()?;
+    for (i, line) in lines.iter().enumerate() {
+        let c = PALETTE[i % PALETTE.len()];
+        chart
+            .draw_series(LineSeries::new(
+                line.points.iter().copied(),
+                c.stroke_width(2),
+            ))?
+            .label(format!("{}, {} drive", line.strategy, line.drive))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+        chart.draw_series(line.points.iter().map(|&p| Circle::new(p, 3, c.filled())))?;
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
+    Ok(())
+}
