@@ -115,7 +115,7 @@ impl BatchTag {
             ))
         } else if other.settings != self.settings {
             Some(format!(
-                "its settings differ (fingerprint {}, not {}): not the same backend, strategy, friction, tau0, --config or --seed",
+                "its settings differ (fingerprint {}, not {}): not the same backend, strategy, friction, tau0, lean, drive, --config or --seed",
                 other.settings, self.settings
             ))
         } else if other.shard.n() != self.shard.n() {

@@ -1,0 +1,339 @@
+//! `pullsense sweep`'s lean and drive axes end to end: the grid order and the CSV columns, the
+//! naive baseline's single lean, the one-line refusals of bad values, a sharded and resumed lean
+//! sweep that merges to the one-machine sweep, and the jam map and stick-slip pictures.
+
+mod common;
+
+use common::text;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// Run the binary from the repository root, without any Slurm variable of the caller's.
+fn pullsense(args: &[&str]) -> Output {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_pullsense"));
+    for (k, _) in std::env::vars().filter(|(k, _)| k.starts_with("SLURM_")) {
+        c.env_remove(k);
+    }
+    c.args(args).current_dir(common::root()).output().unwrap()
+}
+
+fn ok(o: &Output) {
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+}
+
+/// A refusal: exit 2 and one line on stderr holding every one of `needles`.
+fn refused(o: &Output, needles: &[&str]) {
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    for n in needles {
+        assert!(err.contains(n), "`{n}` not in: {err}");
+    }
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// An ideal sweep over v-groove with the given grid flags, plus `extra`.
+fn sweep(grid: &[&str], extra: &[&str]) -> Output {
+    let mut args = vec!["sweep", "--worlds", "worlds/v-groove.toml"];
+    args.extend(["--backend", "ideal", "--threads", "1"]);
+    args.extend_from_slice(grid);
+    args.extend_from_slice(extra);
+    pullsense(&args)
+}
+
+/// The CSV as header names and rows of cells.
+fn csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let body = std::fs::read_to_string(path).unwrap();
+    let mut lines = body
+        .lines()
+        .map(|l| l.split(',').map(String::from).collect::<Vec<String>>());
+    (lines.next().unwrap(), lines.collect())
+}
+
+/// CSV lines without the last column (mean wall time).
+fn csv_rows(path: &Path) -> Vec<String> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .map(|l| l.rsplit_once(',').unwrap().0.to_string())
+        .collect()
+}
+
+/// The lines of a sweep's output from the recommended bands on, without the paths and wall time.
+fn bands(o: &Output) -> Vec<String> {
+    text(&o.stdout)
+        .lines()
+        .skip_while(|l| !l.starts_with("recommended"))
+        .filter(|l| !l.contains("wrote") && !l.contains(" s wall"))
+        .map(String::from)
+        .collect()
+}
+
+const GRID: [&str; 12] = [
+    "--mu-s",
+    "0.3,0.9",
+    "--mu-ratio",
+    "0.8",
+    "--tau0",
+    "0.2,0.3",
+    "--lean",
+    "30,60",
+    "--drive",
+    "stiff",
+    "--strategy",
+    "pushing,naive",
+];
+
+#[test]
+fn lean_and_drive_are_grid_axes_and_csv_columns() {
+    let dir = common::scratch("axes");
+    let out = dir.join("s.csv");
+    let (plot, jam, slip) = (dir.join("p.svg"), dir.join("j.svg"), dir.join("ss.svg"));
+    let o = sweep(
+        &GRID,
+        &[
+            "--out",
+            s(&out),
+            "--plot",
+            s(&plot),
+            "--jam-map",
+            s(&jam),
+            "--stick-slip-plot",
+            s(&slip),
+        ],
+    );
+    ok(&o);
+    // pushing: 2 friction × 2 leans × 2 tau0; naive reads no lean: 2 friction × 2 tau0.
+    assert!(
+        text(&o.stdout).contains("sweep: 12 grid points × 1 worlds = 12 runs"),
+        "{}",
+        text(&o.stdout)
+    );
+    let (head, rows) = csv(&out);
+    assert_eq!(
+        head[..8],
+        [
+            "strategy",
+            "mu_s",
+            "mu_k",
+            "tau0",
+            "lean_deg",
+            "drive",
+            "runs",
+            "successes"
+        ]
+    );
+    assert_eq!(head.last().unwrap(), "wall_time_mean_s");
+    let col = |name: &str| head.iter().position(|h| h == name).unwrap();
+    let key: Vec<String> = rows
+        .iter()
+        .map(|r| {
+            [0, 5, 1, 4, 3]
+                .iter()
+                .map(|&i| r[i].as_str())
+                .collect::<Vec<_>>()
+                .join(" ")
+        })
+        .collect();
+    // Grid order: strategy, drive, friction, lean, tau0 (innermost).
+    assert_eq!(
+        key,
+        [
+            "pushing stiff 0.3 30.0 0.2",
+            "pushing stiff 0.3 30.0 0.3",
+            "pushing stiff 0.3 60.0 0.2",
+            "pushing stiff 0.3 60.0 0.3",
+            "pushing stiff 0.9 30.0 0.2",
+            "pushing stiff 0.9 30.0 0.3",
+            "pushing stiff 0.9 60.0 0.2",
+            "pushing stiff 0.9 60.0 0.3",
+            "naive stiff 0.3 45.0 0.2",
+            "naive stiff 0.3 45.0 0.3",
+            "naive stiff 0.9 45.0 0.2",
+            "naive stiff 0.9 45.0 0.3",
+        ]
+    );
+    // The lean reaches the planner (the ideal backend has no friction, so only the lean moves
+    // its runs): the pushing twin's simulated time differs between the leans, not the frictions.
+    let sim = |i: usize| rows[i][col("sim_time_mean_s")].clone();
+    assert_ne!(sim(0), sim(2));
+    assert_eq!(sim(0), sim(4));
+    assert_eq!(sim(2), sim(6));
+    // One band per strategy, friction and drive, over tau0 × lean.
+    let b = bands(&o);
+    assert_eq!(b.len(), 1 + 4, "{b:?}");
+    assert!(
+        b[1].starts_with("  pushing mu_s 0.3 mu_k 0.24 drive stiff: best ")
+            && b[1].contains("(0.2, 30)")
+            && b[1].contains("(0.3, 60)"),
+        "{b:?}"
+    );
+    assert!(b[3].contains("naive mu_s 0.3") && b[3].contains("(0.2, 45)"));
+    // The pictures are SVG and say what they show.
+    for p in [&plot, &jam, &slip] {
+        let svg = std::fs::read_to_string(p).unwrap();
+        assert!(
+            svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"),
+            "{}",
+            p.display()
+        );
+    }
+    let map = std::fs::read_to_string(&jam).unwrap();
+    for needle in [
+        "pushing, stiff drive",
+        "mu = cot(lean)",
+        "lean (°)",
+        "mu_s (static friction)",
+        "jam episodes per run",
+    ] {
+        assert!(map.contains(needle), "`{needle}` not in the jam map");
+    }
+    assert!(
+        !map.contains("naive"),
+        "the jam map shows pushing and pulling only"
+    );
+    let st = std::fs::read_to_string(&slip).unwrap();
+    assert!(
+        st.contains("mu_s − mu_k")
+            && st.contains("pushing, stiff drive")
+            && st.contains("naive, stiff drive")
+    );
+    let p = std::fs::read_to_string(&plot).unwrap();
+    assert!(
+        p.contains("pushing mu_s 0.3 mu_k 0.24 lean 30°"),
+        "one line per lean"
+    );
+}
+
+#[test]
+fn bad_leans_and_drives_are_one_line_and_exit_2() {
+    let dir = common::scratch("bad");
+    let out = dir.join("s.csv");
+    let base = ["--mu-s", "0.3", "--tau0", "0.3"];
+    for (lean, rule) in [
+        ("0", "0 is outside 0 < lean < 90 (degrees)"),
+        ("30,90", "90 is outside 0 < lean < 90"),
+        ("-5", "-5 is outside"),
+        ("thirty", "`thirty` is not a finite number"),
+    ] {
+        let flag = format!("--lean={lean}");
+        let o = sweep(&base, &[&flag, "--out", s(&out)]);
+        refused(&o, &["command line: --lean: ", rule]);
+    }
+    let o = sweep(&base, &["--drive", "stiff,soft", "--out", s(&out)]);
+    refused(
+        &o,
+        &["command line: --drive: `soft` is neither stiff nor compliant"],
+    );
+    let o = sweep(
+        &base,
+        &[
+            "--strategy",
+            "naive",
+            "--jam-map",
+            s(&dir.join("j.svg")),
+            "--out",
+            s(&out),
+        ],
+    );
+    refused(&o, &["--jam-map", "no pushing or pulling"]);
+    assert!(
+        !out.exists() && !dir.join("s.runs.jsonl").exists(),
+        "nothing ran"
+    );
+}
+
+#[test]
+fn a_sharded_resumed_lean_sweep_merges_to_the_one_machine_sweep() {
+    let dir = common::scratch("shard");
+    let grid = [
+        "--mu-s",
+        "0.6",
+        "--tau0",
+        "0.3",
+        "--lean",
+        "30,45,60",
+        "--strategy",
+        "pulling,pushing",
+    ];
+    let (one, jam_one) = (dir.join("one.csv"), dir.join("one.svg"));
+    let first = sweep(&grid, &["--out", s(&one), "--jam-map", s(&jam_one)]);
+    ok(&first);
+    // 2 strategies × 3 leans over one world, in 2 shards; shard 2 is cut after one record and
+    // resumed.
+    let files: Vec<PathBuf> = (1..=2)
+        .map(|k| dir.join(format!("runs-{k}.jsonl")))
+        .collect();
+    for (k, f) in files.iter().enumerate() {
+        ok(&sweep(
+            &grid,
+            &["--shard", &format!("{}/2", k + 1), "--runs", s(f)],
+        ));
+    }
+    let whole = std::fs::read_to_string(&files[1]).unwrap();
+    assert_eq!(whole.lines().count(), 3);
+    std::fs::write(&files[1], whole.lines().next().unwrap().to_string() + "\n").unwrap();
+    let o = sweep(
+        &grid,
+        &["--shard", "2/2", "--runs", s(&files[1]), "--resume"],
+    );
+    ok(&o);
+    assert!(
+        text(&o.stderr).contains("1 of 3 runs already done"),
+        "{}",
+        text(&o.stderr)
+    );
+    let merged = dir.join("merged.jsonl");
+    ok(&pullsense(&[
+        "merge",
+        "--out",
+        s(&merged),
+        s(&files[0]),
+        s(&files[1]),
+    ]));
+    assert_eq!(
+        common::records_without_wall_time(&merged),
+        common::records_without_wall_time(&dir.join("one.runs.jsonl"))
+    );
+    let (two, jam_two) = (dir.join("two.csv"), dir.join("two.svg"));
+    let second = sweep(
+        &grid,
+        &[
+            "--from-runs",
+            s(&merged),
+            "--out",
+            s(&two),
+            "--jam-map",
+            s(&jam_two),
+        ],
+    );
+    ok(&second);
+    assert_eq!(csv_rows(&two), csv_rows(&one));
+    assert_eq!(csv_rows(&one).len(), 1 + 6);
+    assert_eq!(bands(&second), bands(&first));
+    assert_eq!(
+        std::fs::read_to_string(&jam_two).unwrap(),
+        std::fs::read_to_string(&jam_one).unwrap()
+    );
+    // The lean is part of the batch's identity: other leans cannot report or finish these runs.
+    let other = [
+        "--mu-s",
+        "0.6",
+        "--tau0",
+        "0.3",
+        "--lean",
+        "30,50,60",
+        "--strategy",
+        "pulling,pushing",
+    ];
+    let o = sweep(
+        &other,
+        &["--from-runs", s(&merged), "--out", s(&dir.join("x.csv"))],
+    );
+    refused(&o, &["merged.jsonl", "settings differ", "lean"]);
+    let o = sweep(&other, &["--out", s(&one), "--resume"]);
+    refused(&o, &["one.runs.jsonl", "line 1", "settings differ"]);
+}
