@@ -92,7 +92,7 @@ pub fn jam_boundary(lean_range: (f64, f64), mu_range: (f64, f64), n: usize) -> V
     } else {
         lean_range.1
     };
-    if !(a < b) || n < 2 {
+    if a.partial_cmp(&b) != Some(std::cmp::Ordering::Less) || n < 2 {
         return Vec::new();
     }
     (0..n)

@@ -50,7 +50,7 @@ enum Command {
     Replay(replay_cmd::ReplayArgs),
     /// Sweep strategy × drive × friction × lean × reference torque over worlds: CSV, plots, and the
     /// recommended tau0 and lean band.
-    Sweep(sweep_cmd::SweepArgs),
+    Sweep(Box<sweep_cmd::SweepArgs>),
     /// Leave each named planner rule out in turn and compare with the full planner.
     Ablate(ablate_cmd::AblateArgs),
     /// Merge the results files of a sharded batch or sweep (`--shard`) into one, in index order.
@@ -97,7 +97,7 @@ fn run(cli: Cli) -> anyhow::Result<i32> {
         Command::Rig(cmd) => rig_cmd::run(cmd, &config),
         Command::Run(args) => run_cmd::run(args, &config),
         Command::Batch(args) => batch_cmd::run(args, &config),
-        Command::Sweep(args) => sweep_cmd::run(args, &config),
+        Command::Sweep(args) => sweep_cmd::run(*args, &config),
         Command::Ablate(args) => ablate_cmd::run(args, &config),
         Command::Merge(args) => merge_cmd::run(args, &config),
         Command::Replay(args) => replay_cmd::run(args, &config),
