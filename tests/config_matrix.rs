@@ -52,6 +52,7 @@ fn accepted(text: &str) -> Config {
 /// The corners of the envelope, as config files a user could write.
 const CORNERS: &[(&str, &str)] = &[
     ("defaults", ""),
+    ("compliant drive", "[rig]\ndrive = \"compliant\""),
     ("dt 0.5 ms", "[rig]\ndt_s = 0.0005"),
     ("dt 2 ms", "[rig]\ndt_s = 0.002"),
     ("1 solver iteration", "[rig]\nsolver_iterations = 1"),
@@ -106,7 +107,14 @@ fn the_costliest_corners_on_fig17_pit_give_a_true_status() {
 #[test]
 fn values_outside_the_envelope_are_refused_naming_the_field() {
     for (text, field) in [
-        ("[rig]\ndrive = \"compliant\"", "rig.drive"),
+        (
+            "[rig]\ndrive = \"compliant\"\ncompliant = { kp_n_per_m = 200.0, kd_ns_per_m = 6.0 }",
+            "rig.compliant.kd_ns_per_m",
+        ),
+        (
+            "[rig]\nstiff = { kp_n_per_m = 200.0, kd_ns_per_m = 6.0 }",
+            "rig.stiff.kd_ns_per_m",
+        ),
         ("[rig]\ndt_s = 0.003", "rig.dt_s"),
         ("[rig]\ntau0_nm = 0.01", "rig.tau0_nm"),
         ("[rig.probe]\nradius_m = 0.003", "rig.probe.radius_m"),
@@ -128,10 +136,12 @@ fn values_outside_the_envelope_are_refused_naming_the_field() {
 fn refused_configurations_run_anyway_still_tell_the_truth() {
     // What a user got before validation refused them: "complete" with coverage 0 and the whole
     // lid claimed W3. Built in code, past validation, they must end incomplete with a reason.
+    // The compliant drive as it was before its damping rule (2 N·s/m: damping ratio 0.06).
     let mut compliant = Config::default();
     compliant.rig.drive = Drive::Compliant;
+    compliant.rig.compliant.kd_ns_per_m = 2.0;
     let r = physics("fig17-pit", compliant);
-    assert_true_status(&r, "compliant drive");
+    assert_true_status(&r, "underdamped compliant drive");
     assert_eq!(r.status, RunStatus::Incomplete);
     assert_eq!(r.reason, Some(Reason::PrimitiveTimeout));
     assert_eq!(r.metrics.w3_length_m, 0.0, "failed motions are not W3");

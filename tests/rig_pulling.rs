@@ -45,12 +45,26 @@ struct Drag {
 /// Drag the end joint horizontally by `dx` at `speed` with the tip on the floor at `phi` from the
 /// normal. `pull` moves the joint away from the tip.
 fn drag(cfg: &RigConfig, phi_deg: f64, pull: bool, speed: f64, dx: f64) -> (Drag, Rig) {
-    let world = flat_pit();
-    let mut rig = Rig::new(&world, cfg).unwrap();
+    drag_on(&flat_pit(), v2(0.2, FLOOR_Y), cfg, phi_deg, pull, speed, dx)
+}
+
+/// [`drag`] on `world`, the probe starting at `phi` from the vertical with the joint above
+/// `start` (its `x`) and its tip just above the surface point below the tip (the floor at height
+/// `start.y` under a flat floor; the bowl's bottom for [`bowl`], where the tip starts at `x = 0`).
+fn drag_on(
+    world: &World,
+    start: Vec2,
+    cfg: &RigConfig,
+    phi_deg: f64,
+    pull: bool,
+    speed: f64,
+    dx: f64,
+) -> (Drag, Rig) {
+    let mut rig = Rig::new(world, cfg).unwrap();
     let phi = phi_deg.to_radians();
     let r = cfg.probe.radius_m;
     let dir = v2(phi.sin(), -phi.cos());
-    let p0 = v2(0.2, FLOOR_Y + (L - r) * phi.cos() + r + 0.0005);
+    let p0 = v2(start.x, start.y + (L - r) * phi.cos() + r + 0.0005);
     rig.reset(p0, dir.y.atan2(dir.x)).unwrap();
     let tau = -cfg.tau0_nm; // clockwise: presses the tip (right of the joint) down
     // Settle onto the floor.
@@ -270,23 +284,180 @@ fn a_trace_that_got_where_it_was_sent_ends_at_its_limit_and_a_jam_is_blocked() {
 }
 
 #[test]
-fn stick_slip_reads_zero_without_friction() {
-    // The compliant drive that stick-slips at (0.9, 0.5), pulling and pushing at 45°: without
-    // friction nothing holds the tip, so nothing is counted.
+fn stick_slip_reads_zero_without_a_static_excess_and_fires_with_one() {
+    // The compliant drive at 3 mm/s, pulling at 45° and pushing at 75° from the normal (a push
+    // at 45° stands the soft-held probe up into the friction cone and jams): stick-slip needs
+    // static friction above kinetic. Without friction nothing holds the tip; with mu_s = mu_k a
+    // tip that slips never meets a higher force to break away from; with (0.9, 0.5) the spring
+    // loads while the tip sticks and releases it in a slip.
     let events = |mu_s: f64, mu_k: f64, pull: bool, drive: Drive| {
         let mut c = config(mu_s, mu_k);
         c.drive = drive;
-        let (_, rig) = drag(&c, 45.0, pull, 0.003, 0.03);
+        let phi = if pull { 45.0 } else { 75.0 };
+        let (_, rig) = drag(&c, phi, pull, 0.003, 0.03);
         rig.instruments().stick_slip_events
     };
-    let zero = [true, false].map(|pull| events(0.0, 0.0, pull, Drive::Compliant));
-    let equal_stiff = [true, false].map(|pull| events(0.7, 0.7, pull, Drive::Stiff));
-    let equal_soft = [true, false].map(|pull| events(0.7, 0.7, pull, Drive::Compliant));
-    let push_soft = events(0.9, 0.5, false, Drive::Compliant);
+    let both = |mu_s, mu_k, drive| [true, false].map(|pull| events(mu_s, mu_k, pull, drive));
+    let zero = both(0.0, 0.0, Drive::Compliant);
+    let equal_stiff = both(0.7, 0.7, Drive::Stiff);
+    let equal_soft = both(0.7, 0.7, Drive::Compliant);
+    let excess_soft = both(0.9, 0.5, Drive::Compliant);
     println!(
         "stick-slip (pull, push): mu 0 compliant {zero:?}; mu 0.7/0.7 stiff {equal_stiff:?}, \
-         compliant {equal_soft:?}; compliant push at 0.9/0.5: {push_soft}"
+         compliant {equal_soft:?}; (0.9, 0.5) compliant {excess_soft:?}"
     );
     assert_eq!(zero, [0, 0]);
     assert_eq!(equal_stiff, [0, 0]);
+    assert_eq!(equal_soft, [0, 0]);
+    assert!(
+        excess_soft[0] > 0,
+        "the compliant pull at (0.9, 0.5) did not stick-slip"
+    );
+    assert!(
+        excess_soft[1] > 0,
+        "the compliant push at (0.9, 0.5) did not stick-slip"
+    );
+}
+
+/// A bowl: a half circle of radius [`BOWL_R`] below the lid, its bottom at `y = -BOWL_R`.
+const BOWL_R: f64 = 0.3;
+
+fn bowl() -> World {
+    let mut pts = vec![[-0.45, 0.0], [-BOWL_R, 0.0]];
+    for i in 1..60 {
+        let a = std::f64::consts::PI * (1.0 + i as f64 / 60.0);
+        pts.push([BOWL_R * a.cos(), BOWL_R * a.sin()]);
+    }
+    pts.extend([[BOWL_R, 0.0], [0.45, 0.0]]);
+    common::world_of(&pts)
+}
+
+/// Push the probe tip-first along a flat floor at each of `phis` (degrees from the normal);
+/// true where the tip slid most of the way (more than half the commanded 0.1 m).
+fn slides(cfg: &RigConfig, phis: &[f64]) -> Vec<bool> {
+    phis.iter()
+        .map(|&phi| {
+            let (d, _) = drag(cfg, phi, false, 0.1, 0.1);
+            d.tip_travel > 0.5 * d.commanded
+        })
+        .collect()
+}
+
+/// The first `phi` of `phis` (ascending) from which every push slides, after at least one jam.
+fn switch_to_slide(cfg: &RigConfig, phis: &[f64]) -> Option<f64> {
+    let s = slides(cfg, phis);
+    let line: String = s.iter().map(|&b| if b { '-' } else { 'J' }).collect();
+    println!("  {line}");
+    let last_jam = s.iter().rposition(|&b| !b)?;
+    phis.get(last_jam + 1).copied()
+}
+
+/// Where the quasi-static law puts the switch once the drive's own compliance is counted: the
+/// tip's normal force `N = (tau0/L)/(sin phi - mu cos phi)` lifts the joint by `N/kp`, which
+/// stands the probe up by `N/(kp L sin phi)`; a slide at `phi0` needs an equilibrium of both,
+/// which exists from `phi0 = atan(mu) + 2·sqrt(tau0/(kp L² sin(phi) sqrt(1 + mu²)))`.
+fn compliant_switch_deg(mu: f64, kp: f64, tau0: f64) -> f64 {
+    let star = mu.atan();
+    let mut phi = star;
+    for _ in 0..20 {
+        phi = star + 2.0 * (tau0 / (kp * L * L * phi.sin() * (1.0 + mu * mu).sqrt())).sqrt();
+    }
+    phi.to_degrees()
+}
+
+#[test]
+fn the_jam_boundary_lies_at_the_friction_angle_shifted_by_the_drive_compliance() {
+    // A probe pushed tip-first along a flat floor jams inside the friction cone, tan phi < mu,
+    // and slides outside it. Scanned in 1° steps from 8° below atan(mu) to 16° above, at two
+    // frictions (mu_k = 0.8 mu_s).
+    for mu in [0.5_f64, 1.0] {
+        let star = mu.atan().to_degrees();
+        let phis: Vec<f64> = (0..=24).map(|i| (star - 8.0).round() + i as f64).collect();
+        // A drive stiff enough (and a torque light enough) that the joint does not yield: the
+        // switch lies at the friction angle.
+        let mut rigid = config(mu, 0.8 * mu);
+        rigid.stiff.kp_n_per_m = 20000.0;
+        rigid.stiff.kd_ns_per_m = 300.0;
+        rigid.tau0_nm = 0.05;
+        let at = switch_to_slide(&rigid, &phis).expect("no switch from jam to slide");
+        println!("mu {mu}: rigid drive switches at {at}°, atan(mu) = {star:.1}°");
+        assert!(
+            (at - star).abs() <= 3.0,
+            "mu {mu}: switch at {at}°, atan {star:.1}°"
+        );
+        // The rig's stiff drive (2000 N/m) under tau0 0.3 N·m yields: the switch moves up by
+        // the compliance term, and lands where that term says.
+        let rig = config(mu, 0.8 * mu);
+        let at = switch_to_slide(&rig, &phis).expect("no switch from jam to slide");
+        let pred = compliant_switch_deg(mu, rig.stiff.kp_n_per_m, rig.tau0_nm);
+        println!("mu {mu}: the rig's drive switches at {at}°, predicted {pred:.1}°");
+        assert!(
+            (at - pred).abs() <= 3.0,
+            "mu {mu}: switch at {at}°, predicted {pred:.1}°"
+        );
+        assert!(at > star + 3.0, "the compliance shift is missing");
+    }
+}
+
+#[test]
+fn the_jam_angle_is_measured_at_the_jam_and_pulls_record_none() {
+    // Jammed push at 30° (mu 0.8): the instrument reads the probe's angle from the floor normal.
+    let (_, rig) = drag(&config(0.8, 0.8), 30.0, false, 0.1, 0.1);
+    let i = rig.instruments();
+    let phi = i.jam_phi_mean_deg().expect("the jam has no angle");
+    println!(
+        "jammed push at 30°: {} jams, phi {phi:.1}°, {:?}",
+        i.jam_events, i.jam_phi_hist
+    );
+    assert!(i.jam_events >= 1);
+    assert!((phi - 30.0).abs() < 3.0, "phi {phi}");
+    // A steady pull never jams: nothing recorded.
+    let (_, rig) = drag(&config(0.8, 0.8), 30.0, true, 0.1, 0.1);
+    assert_eq!(rig.instruments().jam_events, 0);
+    assert_eq!(
+        rig.instruments().jam_phi_hist,
+        [0; pullsense::sim::JAM_PHI_BINS]
+    );
+    assert_eq!(rig.instruments().jam_phi_mean_deg(), None);
+}
+
+#[test]
+fn on_a_curved_wall_the_push_jams_where_the_wall_turns_into_the_friction_cone() {
+    // Pushed up the bowl's wall from its bottom, the tip meets the wall at a falling angle:
+    // phi at the bottom is the probe's lean, and the wall turns the normal towards the probe as
+    // the tip climbs. Measured where it jams, from the probe axis and the contact normal.
+    for (mu, phi0) in [(0.3, 50.0), (0.8, 50.0), (1.0, 50.0), (1.0, 70.0)] {
+        let x0 = -(L - 0.001) * f64::to_radians(phi0).sin();
+        let (d, rig) = drag_on(
+            &bowl(),
+            v2(x0, -BOWL_R),
+            &config(mu, 0.8 * mu),
+            phi0,
+            false,
+            0.1,
+            0.2,
+        );
+        let i = rig.instruments();
+        let star = f64::atan(mu).to_degrees();
+        println!(
+            "bowl, mu {mu}, lean {phi0}° at the bottom: tip travel {:.3} m, {} jams, phi at jam {:?} (atan mu {star:.1}°, atan mu_k {:.1}°)",
+            d.tip_travel,
+            i.jam_events,
+            i.jam_phi_mean_deg(),
+            f64::atan(0.8 * mu).to_degrees()
+        );
+        if phi0 < 60.0 && mu >= 0.8 {
+            let phi = i
+                .jam_phi_mean_deg()
+                .expect("the push up the wall did not jam");
+            assert!(d.tip_travel < 0.15);
+            assert!(
+                (phi - star).abs() < 8.0,
+                "jam at {phi}°, atan mu {star:.1}°"
+            );
+        } else {
+            assert_eq!(i.jam_events, 0, "mu {mu}, lean {phi0}: jammed");
+            assert!(d.tip_travel > 0.15);
+        }
+    }
 }

@@ -65,14 +65,20 @@ impl Config {
     /// Check every field against its rule; the message names the field.
     pub fn validate(&self) -> Result<(), String> {
         self.rig.validate()?;
-        if self.rig.drive == crate::sim::Drive::Compliant {
-            // Measured: under the compliant gains the arm does not settle within a free move,
-            // every approach times out and a run explores nothing (README, "Configuration
-            // envelope"). The rig keeps the drive for its friction experiments.
-            return Err(
-                "field `rig.drive`: \"compliant\" is not for exploring (the arm does not settle at the end of a free move, so every approach times out); use \"stiff\" and set rig.stiff to try other gains"
-                    .to_string(),
-            );
+        // Measured (README, "Configuration envelope"): below this damping the arm rings at the
+        // end of a free move, approaches time out and runs spend their budget on re-approaches
+        // (compliant kd 6 N·s/m: v-groove incomplete on a primitive timeout; kd 8: fig17-pit
+        // incomplete on the primitive budget; kd 10: both complete).
+        let zeta = self.rig.drive_damping_ratio();
+        if zeta.is_nan() || zeta < crate::sim::MIN_DRIVE_DAMPING_RATIO {
+            let name = match self.rig.drive {
+                crate::sim::Drive::Stiff => "stiff",
+                crate::sim::Drive::Compliant => "compliant",
+            };
+            return Err(format!(
+                "field `rig.{name}.kd_ns_per_m`: the drive's damping ratio kd/(2·sqrt(kp·m)) is {zeta:.3}, below {} (the arm does not settle at the end of a free move)",
+                crate::sim::MIN_DRIVE_DAMPING_RATIO
+            ));
         }
         self.planner.validate()?;
         self.success.validate()?;

@@ -87,6 +87,13 @@ pub struct RunRecord {
     pub jam_events: u64,
     /// Stick-slip cycles.
     pub stick_slip_events: u64,
+    /// Jams by the angle `phi` between the probe axis and the tip contact's normal, 5° bins
+    /// from 0° to 90° (jams with the tip in contact only).
+    #[serde(default)]
+    pub jam_phi_hist: [u32; crate::sim::JAM_PHI_BINS],
+    /// Sum of `phi` over the jams of `jam_phi_hist`, degrees.
+    #[serde(default)]
+    pub jam_phi_sum_deg: f64,
     /// Deepest penetration, metres.
     pub max_penetration_m: f64,
     /// Insertions.

@@ -13,6 +13,9 @@ pub const MAX_PROBE_RADIUS_M: f64 = 0.002;
 pub const MIN_INSERT_SPEED_MPS: f64 = 0.01;
 /// The fastest trace that follows the surface, m/s.
 pub const MAX_TRACE_SPEED_MPS: f64 = 0.3;
+/// The least damping ratio of the drive in use (see [`RigConfig::drive_damping_ratio`]) at which
+/// the arm settles at the end of a free move within a primitive's time budget.
+pub const MIN_DRIVE_DAMPING_RATIO: f64 = 0.25;
 
 /// A Cartesian impedance gain set for the end joint's position.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -31,7 +34,8 @@ pub enum Drive {
     /// The stiff gains: the end joint follows its set point closely.
     #[default]
     Stiff,
-    /// The compliant gains: a soft spring between set point and end joint (stick-slip shows).
+    /// The compliant gains: a soft, lightly damped spring between set point and end joint, so a
+    /// tip that sticks loads the spring and breaks away (stick-slip shows).
     Compliant,
 }
 
@@ -136,7 +140,7 @@ impl Default for RigConfig {
             },
             compliant: Gains {
                 kp_n_per_m: 200.0,
-                kd_ns_per_m: 2.0,
+                kd_ns_per_m: 10.0,
             },
             angle_kp_nm_per_rad: 20.0,
             angle_kd_nms_per_rad: 0.2,
@@ -166,6 +170,15 @@ impl RigConfig {
             Drive::Stiff => self.stiff,
             Drive::Compliant => self.compliant,
         }
+    }
+
+    /// The damping ratio of the active drive, `kd / (2·sqrt(kp·m))`, taking for `m` the whole
+    /// moving mass (both links and the probe), an upper bound of the end joint's inertia in any
+    /// posture, so the ratio is a lower bound. The stiff defaults give 0.87, the compliant 0.28.
+    pub fn drive_damping_ratio(&self) -> f64 {
+        let g = self.gains();
+        let m = self.link_masses_kg[0] + self.link_masses_kg[1] + self.probe_mass_kg;
+        g.kd_ns_per_m / (2.0 * (g.kp_n_per_m * m).sqrt())
     }
 
     /// Check every field; the message names the field and the rule.

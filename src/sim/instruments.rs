@@ -27,6 +27,11 @@ use serde::{Deserialize, Serialize};
 ///   slips again (see [`StickSlipCounter`]). With no friction nothing holds a tip, so it reads
 ///   exactly 0 at `mu_s = 0`; a tip that merely slows down (a dip in speed with no friction force
 ///   holding it) is not a stick.
+/// - `jam_phi_hist`, `jam_phi_sum_deg`: at the step each jam is counted, the angle `phi` between
+///   the probe axis and the normal of the tip's contact (0° head-on, 90° lying along the
+///   surface), in 5° bins from 0° to 90°, and the sum of those angles (their mean is the sum
+///   over `jam_events`; a jam with no tip contact, the side blocked, is in neither). The
+///   quasi-static law says a pushed probe jams where `tan phi < mu`.
 /// - `max_penetration_m`: the deepest contact penetration seen (rapier's solver distance).
 /// - `sim_time_s`, `steps`: simulated time and physics steps.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -39,12 +44,36 @@ pub struct Instruments {
     pub jam_events: u64,
     /// Stick-slip cycles.
     pub stick_slip_events: u64,
+    /// Jams by the tip contact's angle `phi` from the probe axis, 5° bins from 0° to 90°.
+    #[serde(default)]
+    pub jam_phi_hist: [u32; JAM_PHI_BINS],
+    /// Sum of `phi` over the jams in `jam_phi_hist`, degrees.
+    #[serde(default)]
+    pub jam_phi_sum_deg: f64,
     /// Deepest penetration, metres.
     pub max_penetration_m: f64,
     /// Simulated time, seconds.
     pub sim_time_s: f64,
     /// Physics steps.
     pub steps: u64,
+}
+
+/// Bins of [`Instruments::jam_phi_hist`]: 5° each over 0°..90°.
+pub const JAM_PHI_BINS: usize = 18;
+
+impl Instruments {
+    /// The mean angle `phi` at the jams with a tip contact, degrees (`None`: no such jam).
+    pub fn jam_phi_mean_deg(&self) -> Option<f64> {
+        let n: u32 = self.jam_phi_hist.iter().sum();
+        (n > 0).then(|| self.jam_phi_sum_deg / n as f64)
+    }
+
+    /// Count one jam whose tip contact makes `phi_deg` with the probe axis.
+    fn add_jam_angle(&mut self, phi_deg: f64) {
+        let bin = ((phi_deg / 5.0).floor().max(0.0) as usize).min(JAM_PHI_BINS - 1);
+        self.jam_phi_hist[bin] += 1;
+        self.jam_phi_sum_deg += phi_deg;
+    }
 }
 
 /// Counts stick-slip events over the samples of one contact (the rig's tip, the friction lab's
@@ -117,6 +146,8 @@ const PUSH_LEAD_M: f64 = 1e-4;
 pub(crate) struct StepObservation {
     pub dt: f64,
     pub tip_point: Option<Vec2>,
+    /// The tip contact's unit normal (onto the probe).
+    pub tip_normal: Option<Vec2>,
     pub tip_tangential_speed: f64,
     pub tip_force_n: f64,
     /// The tip's friction force (signed along the contact tangent), newtons.
@@ -171,6 +202,10 @@ impl InstrumentState {
                 self.blocked_s += o.dt;
                 if self.blocked_s > o.jam_time_s && !self.jam_counted {
                     c.jam_events += 1;
+                    if let Some(n) = o.tip_normal {
+                        let cos = o.probe_dir.dot(&n).abs().min(1.0);
+                        c.add_jam_angle(cos.acos().to_degrees());
+                    }
                     self.jam_counted = true;
                 }
             } else if progress > 0.5 * speed && !tip_stuck {

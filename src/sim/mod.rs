@@ -13,12 +13,12 @@ mod probe_config;
 mod rig;
 mod scene;
 
-pub use config::{Drive, Gains, RigConfig};
+pub use config::{Drive, Gains, MIN_DRIVE_DAMPING_RATIO, RigConfig};
 pub use controller::{Command, Controller, EndGoal};
 pub use demo::{DemoReport, run_demo};
 pub use friction::StickSlipFriction;
 pub use friction_lab::{FrictionLab, LabDrive, LabSample};
-pub use instruments::{Instruments, StickSlipCounter};
+pub use instruments::{Instruments, JAM_PHI_BINS, StickSlipCounter};
 pub use layout::arm_layout;
 pub use probe_config::ProbeConfig;
 pub use rig::{Rig, RigContact, RigError, StepObserver};

@@ -60,6 +60,8 @@ pub struct RigContact {
     pub slip_mps: f64,
     /// Friction force along the contact tangent `perp(n)`, newtons (signed).
     pub tangential_force_n: f64,
+    /// Unit contact normal, pointing from the surface onto the probe.
+    pub normal: Vec2,
 }
 
 /// A callback the rig calls after every physics step with itself (for recording a run; the
@@ -256,6 +258,7 @@ impl Rig {
         let obs = StepObservation {
             dt: self.cfg.dt_s,
             tip_point: tip.map(|c| c.point),
+            tip_normal: tip.map(|c| c.normal),
             tip_tangential_speed: tip.map(|c| c.slip_mps).unwrap_or(0.0),
             tip_force_n: tip.map(|c| c.normal_force_n).unwrap_or(0.0),
             tip_friction_n: tip.map(|c| c.tangential_force_n).unwrap_or(0.0),
@@ -352,6 +355,7 @@ impl Rig {
                         face,
                         slip_mps: slip,
                         tangential_force_n: timp / dt * if probe_is_2 { 1.0 } else { -1.0 },
+                        normal: if probe_is_2 { nn } else { -nn },
                     });
                 }
             }
