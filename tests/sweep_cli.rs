@@ -240,6 +240,37 @@ fn bad_leans_and_drives_are_one_line_and_exit_2() {
         ],
     );
     refused(&o, &["--jam-map", "no pushing or pulling"]);
+    // A drive goes through the config's validation: an underdamped compliant gain set loads
+    // (the stiff drive is the active one) but a grid point on it is refused, before any run.
+    let config = dir.join("soft.toml");
+    std::fs::write(
+        &config,
+        "[rig]\ncompliant = { kp_n_per_m = 200.0, kd_ns_per_m = 1.0 }\n",
+    )
+    .unwrap();
+    let o = pullsense(&[
+        "--config",
+        s(&config),
+        "sweep",
+        "--worlds",
+        "worlds/v-groove.toml",
+        "--mu-s",
+        "0.3",
+        "--tau0",
+        "0.3",
+        "--drive",
+        "stiff,compliant",
+        "--out",
+        s(&out),
+    ]);
+    refused(
+        &o,
+        &[
+            "command line: grid point pulling drive compliant mu_s 0.3",
+            "rig.compliant.kd_ns_per_m",
+            "damping ratio",
+        ],
+    );
     assert!(
         !out.exists() && !dir.join("s.runs.jsonl").exists(),
         "nothing ran"
@@ -336,4 +367,85 @@ fn a_sharded_resumed_lean_sweep_merges_to_the_one_machine_sweep() {
     refused(&o, &["merged.jsonl", "settings differ", "lean"]);
     let o = sweep(&other, &["--out", s(&one), "--resume"]);
     refused(&o, &["one.runs.jsonl", "line 1", "settings differ"]);
+}
+
+#[test]
+fn the_drive_axis_reaches_the_rig() {
+    // The physics backend on a 4-primitive budget: a few motions per run, enough for the gains
+    // to show (16 runs in about 2 s).
+    let dir = common::scratch("drive");
+    let config = dir.join("short.toml");
+    std::fs::write(&config, "[planner]\nmax_primitives = 4\n").unwrap();
+    let out = dir.join("d.csv");
+    let (jam, slip) = (dir.join("j.svg"), dir.join("ss.svg"));
+    let o = pullsense(&[
+        "--config",
+        s(&config),
+        "sweep",
+        "--worlds",
+        "worlds/v-groove.toml",
+        "--threads",
+        "1",
+        "--mu-s",
+        "0.6,0.9",
+        "--tau0",
+        "0.3",
+        "--lean",
+        "30,60",
+        "--strategy",
+        "pulling,pushing",
+        "--drive",
+        "stiff,compliant",
+        "--out",
+        s(&out),
+        "--jam-map",
+        s(&jam),
+        "--stick-slip-plot",
+        s(&slip),
+    ]);
+    ok(&o);
+    let (head, rows) = csv(&out);
+    let col = |name: &str| head.iter().position(|h| h == name).unwrap();
+    assert_eq!(rows.len(), 16);
+    assert_eq!(
+        head[head.len() - 2..],
+        ["jam_phi_mean_deg", "wall_time_mean_s"]
+    );
+    // Per strategy: 4 stiff rows, then 4 compliant ones, the same friction and lean order.
+    for strategy in [0, 8] {
+        for i in 0..4 {
+            let (stiff, soft) = (&rows[strategy + i], &rows[strategy + 4 + i]);
+            assert_eq!(
+                (stiff[col("drive")].as_str(), soft[col("drive")].as_str()),
+                ("stiff", "compliant")
+            );
+            assert_eq!(stiff[col("lean_deg")], soft[col("lean_deg")]);
+            assert_eq!(stiff[col("mu_s")], soft[col("mu_s")]);
+        }
+        // The gains move the arm: the same motions take another time on the other drive.
+        let sim = |i: usize| rows[strategy + i][col("sim_time_mean_s")].clone();
+        assert!((0..4).all(|i| sim(i) != sim(4 + i)), "{rows:?}");
+    }
+    // The jam angle is there exactly where jams with a tip contact are (never without a jam).
+    for r in &rows {
+        if r[col("jams_mean")] == "0.0" {
+            assert_eq!(r[col("jam_phi_mean_deg")], "", "{r:?}");
+        } else if !r[col("jam_phi_mean_deg")].is_empty() {
+            let phi: f64 = r[col("jam_phi_mean_deg")].parse().unwrap();
+            assert!((0.0..=90.0).contains(&phi), "{r:?}");
+        }
+    }
+    // One band per strategy, friction and drive.
+    assert_eq!(bands(&o).len(), 1 + 8);
+    let map = std::fs::read_to_string(&jam).unwrap();
+    for panel in [
+        "pushing, stiff drive",
+        "pulling, stiff drive",
+        "pushing, compliant drive",
+        "pulling, compliant drive",
+    ] {
+        assert!(map.contains(panel), "no panel `{panel}`");
+    }
+    let st = std::fs::read_to_string(&slip).unwrap();
+    assert!(st.starts_with("<svg") && st.contains("pulling, compliant drive"));
 }

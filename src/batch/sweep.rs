@@ -121,6 +121,9 @@ pub struct SweepRow {
     pub stick_slip_mean: f64,
     /// Mean simulated time per run, seconds.
     pub sim_time_mean_s: f64,
+    /// Mean angle `phi` between the probe axis and the tip contact's normal over every jam of
+    /// these runs with the tip in contact (`jam_phi_hist`), degrees; empty when there is none.
+    pub jam_phi_mean_deg: Option<f64>,
     // A new per-run column goes here, before the wall time (set in `sweep_rows`): the wall
     // time stays the last column, the one allowed to differ between two runs of a sweep.
     /// Mean wall time per run, seconds.
@@ -201,10 +204,23 @@ pub fn sweep_rows(
                 jams_mean: s.jams_mean,
                 stick_slip_mean: s.stick_slip_mean,
                 sim_time_mean_s: s.sim_time_mean_s,
+                jam_phi_mean_deg: jam_phi_mean_deg(&runs),
                 wall_time_mean_s: s.wall_time_mean_s,
             }
         })
         .collect()
+}
+
+/// The mean jam angle over every jam of `runs` with the tip in contact, degrees (pooled: each
+/// jam counts once, whichever run it is in); `None` when there is no such jam.
+pub fn jam_phi_mean_deg(runs: &[RunRecord]) -> Option<f64> {
+    let n: u64 = runs
+        .iter()
+        .flat_map(|r| r.jam_phi_hist.iter())
+        .map(|&c| c as u64)
+        .sum();
+    let sum: f64 = runs.iter().map(|r| r.jam_phi_sum_deg).sum();
+    (n > 0).then(|| round_sig(sum / n as f64))
 }
 
 /// A row of 10 successful runs at a grid point, for the tests of what is made of rows.
@@ -235,6 +251,7 @@ pub(crate) fn test_row(
         jams_mean: 0.0,
         stick_slip_mean: 0.0,
         sim_time_mean_s: 100.0,
+        jam_phi_mean_deg: None,
         wall_time_mean_s: 1.0,
     }
 }
@@ -264,6 +281,29 @@ mod tests {
         ] {
             assert!(parse_list(bad).is_err(), "{bad}");
         }
+    }
+
+    #[test]
+    fn the_jam_angle_is_pooled_over_the_jams() {
+        let world = crate::batch::random_worlds(crate::batch::RandomSpec {
+            count: 1,
+            family: crate::world::Family::Pits,
+            seed: 3,
+        })
+        .remove(0);
+        let settings = crate::eval::RunSettings {
+            backend: crate::eval::Backend::Ideal,
+            ..crate::eval::RunSettings::default()
+        };
+        let mut a = crate::eval::run_world(&world, &settings).record;
+        assert_eq!(jam_phi_mean_deg(std::slice::from_ref(&a)), None);
+        let mut b = a.clone();
+        a.jam_phi_hist[6] = 1;
+        a.jam_phi_sum_deg = 31.0;
+        b.jam_phi_hist[8] = 3;
+        b.jam_phi_sum_deg = 3.0 * 43.0;
+        // (31 + 3·43) / 4 jams, not the mean of the two runs' means.
+        assert_eq!(jam_phi_mean_deg(&[a, b]), Some(40.0));
     }
 
     #[test]

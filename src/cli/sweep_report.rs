@@ -28,7 +28,7 @@ pub fn report(rows: &[SweepRow], out: &Path, pictures: &Pictures) -> anyhow::Res
     let text = String::from_utf8(w.into_inner().context("writing CSV")?)?;
     write_text(out, &text)?;
     println!(
-        "{:>8} {:>9} {:>6} {:>6} {:>5} {:>7} {:>6} {:>17} {:>8} {:>8} {:>9} {:>7} {:>7} {:>9}",
+        "{:>8} {:>9} {:>6} {:>6} {:>5} {:>7} {:>6} {:>17} {:>8} {:>8} {:>9} {:>7} {:>6} {:>7} {:>9}",
         "strategy",
         "drive",
         "mu_s",
@@ -41,12 +41,13 @@ pub fn report(rows: &[SweepRow], out: &Path, pictures: &Pictures) -> anyhow::Res
         "cov p5",
         "slide mm",
         "jams",
+        "phi °",
         "st-sl",
         "sim s"
     );
     for r in rows {
         println!(
-            "{:>8} {:>9} {:>6} {:>6} {:>5} {:>7} {:>6} {:>5.1}% ({:>3.0}–{:>3.0}%) {:>8.3} {:>8.3} {:>9.2} {:>7.2} {:>7.2} {:>9.1}",
+            "{:>8} {:>9} {:>6} {:>6} {:>5} {:>7} {:>6} {:>5.1}% ({:>3.0}–{:>3.0}%) {:>8.3} {:>8.3} {:>9.2} {:>7.2} {:>6} {:>7.2} {:>9.1}",
             r.strategy,
             r.drive,
             r.mu_s,
@@ -61,6 +62,8 @@ pub fn report(rows: &[SweepRow], out: &Path, pictures: &Pictures) -> anyhow::Res
             r.coverage_p5,
             1e3 * r.pushing_slide_mean_m,
             r.jams_mean,
+            r.jam_phi_mean_deg
+                .map_or("–".to_string(), |p| format!("{p:.1}")),
             r.stick_slip_mean,
             r.sim_time_mean_s
         );

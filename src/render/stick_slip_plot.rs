@@ -26,6 +26,7 @@ fn draw(
 ) -> Result<(), Box<dyn std::error::Error>> {
     root.fill(&WHITE)?;
     let root = root.titled(title, ("sans-serif", 20))?;
+    let (root, key) = root.split_horizontally(700);
     let pts = || lines.iter().flat_map(|l| l.points.iter().copied());
     let (g_lo, g_hi) = pts().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (g, _)| {
         (a.min(g), b.max(g))
@@ -63,11 +64,16 @@ fn draw(
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
         chart.draw_series(line.points.iter().map(|&p| Circle::new(p, 3, c.filled())))?;
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()?;
+    // The key, beside the chart so that it covers no line.
+    for (i, line) in lines.iter().enumerate() {
+        let c = PALETTE[i % PALETTE.len()];
+        let y = 30 + 22 * i as i32;
+        key.draw(&PathElement::new(vec![(8, y), (30, y)], c.stroke_width(2)))?;
+        key.draw(&Text::new(
+            format!("{}, {} drive", line.strategy, line.drive),
+            (36, y - 7),
+            ("sans-serif", 14).into_font(),
+        ))?;
+    }
     Ok(())
 }
