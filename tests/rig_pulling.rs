@@ -461,3 +461,27 @@ fn on_a_curved_wall_the_push_jams_where_the_wall_turns_into_the_friction_cone() 
         }
     }
 }
+
+#[test]
+fn pushing_slide_counts_tip_first_drags_and_reads_zero_on_pulls() {
+    // A pull at 45° drags the tip behind the joint: no pushing slide. A push at 60° at mu 0.3
+    // (outside the cone) slides the tip ahead of the joint the whole way: all of it counts.
+    let (d, rig) = drag(&config(0.3, 0.24), 45.0, true, 0.1, 0.1);
+    let pull = rig.instruments().pushing_slide_m;
+    let (dp, rig) = drag(&config(0.3, 0.24), 60.0, false, 0.1, 0.1);
+    let push = rig.instruments().pushing_slide_m;
+    println!(
+        "pushing slide: pull {:.2} mm of {:.1} mm travel; push {:.1} mm of {:.1} mm travel",
+        pull * 1e3,
+        d.tip_travel * 1e3,
+        push * 1e3,
+        dp.tip_travel * 1e3
+    );
+    assert_eq!(pull, 0.0);
+    assert!(dp.tip_travel > 0.08);
+    assert!(
+        (push - dp.tip_travel).abs() < 0.1 * dp.tip_travel,
+        "push slid {push} m, counted {}",
+        dp.tip_travel
+    );
+}
