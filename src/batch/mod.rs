@@ -31,6 +31,6 @@ pub use runner::run_batch;
 pub use shard::{Shard, SlurmArrayEnv};
 pub use spec::{RandomSpec, random_worlds};
 pub use stats::{percentile, round_sig, wilson_interval};
-pub use summary::{Summary, reasons, reasons_line};
+pub use summary::{Summary, jam_phi_mean_deg, reasons, reasons_line};
 pub use sweep::{Band, GridPoint, SweepRow, parse_list, recommend_bands, settings, sweep_rows};
 pub use tag::BatchTag;

@@ -49,12 +49,26 @@ pub struct Summary {
     pub approach_slide_max_m: f64,
     /// Jams per run (mean).
     pub jams_mean: f64,
+    /// The mean angle between the probe axis and the tip contact's normal over every jam with
+    /// the tip in contact, degrees (`None`: no such jam).
+    pub jam_phi_mean_deg: Option<f64>,
     /// Stick-slip cycles per run (mean).
     pub stick_slip_mean: f64,
+    /// Insertions per run: mean and median.
+    pub insertions_mean: f64,
+    /// See `insertions_mean`.
+    pub insertions_p50: f64,
     /// Simulated time per run (mean), seconds.
     pub sim_time_mean_s: f64,
+    /// Simulated time per run (median), seconds.
+    pub sim_time_p50_s: f64,
+    /// Simulated time per metre of contour (median over the runs), s/m: the robot time a metre
+    /// of surface costs. Times the trace speed, the ratio to the single-trace bound.
+    pub sim_time_per_m_p50_s: f64,
     /// Wall time per run (mean), seconds.
     pub wall_time_mean_s: f64,
+    /// The longest run's wall time, seconds.
+    pub wall_time_max_s: f64,
 }
 
 fn mean(v: &[f64]) -> f64 {
@@ -101,6 +115,16 @@ pub fn reasons_line(reasons: &[(String, u64)]) -> String {
         .join(", ")
 }
 
+/// The mean jam angle over `records`: every jam with the tip in contact weighs the same.
+pub fn jam_phi_mean_deg(records: &[RunRecord]) -> Option<f64> {
+    let n: u64 = records
+        .iter()
+        .map(|r| r.jam_phi_hist.iter().map(|&k| k as u64).sum::<u64>())
+        .sum();
+    let sum: f64 = records.iter().map(|r| r.jam_phi_sum_deg).sum();
+    (n > 0).then(|| sum / n as f64)
+}
+
 impl Summary {
     /// Summarise `records` under `success`.
     pub fn of(records: &[RunRecord], success: &SuccessCriteria) -> Summary {
@@ -136,16 +160,31 @@ impl Summary {
             approach_slide_mean_m: mean(&approach),
             approach_slide_max_m: percentile(&approach, 1.0),
             jams_mean: mean(&col(|r| r.jam_events as f64)),
+            jam_phi_mean_deg: jam_phi_mean_deg(records),
             stick_slip_mean: mean(&col(|r| r.stick_slip_events as f64)),
+            insertions_mean: mean(&col(|r| r.insertions as f64)),
+            insertions_p50: percentile(&col(|r| r.insertions as f64), 0.5),
             sim_time_mean_s: mean(&col(|r| r.sim_time_s)),
+            sim_time_p50_s: percentile(&col(|r| r.sim_time_s), 0.5),
+            sim_time_per_m_p50_s: percentile(
+                &col(|r| {
+                    if r.metrics.contour_length_m > 0.0 {
+                        r.sim_time_s / r.metrics.contour_length_m
+                    } else {
+                        f64::NAN
+                    }
+                }),
+                0.5,
+            ),
             wall_time_mean_s: mean(&col(|r| r.wall_time_s)),
+            wall_time_max_s: percentile(&col(|r| r.wall_time_s), 1.0),
         }
     }
 }
 
 impl fmt::Display for Summary {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let rows: [(&str, String); 11] = [
+        let rows: [(&str, String); 12] = [
             (
                 "runs",
                 format!(
@@ -196,12 +235,37 @@ impl fmt::Display for Summary {
                     1e3 * self.approach_slide_max_m
                 ),
             ),
-            ("jams", format!("{:.2} per run", self.jams_mean)),
+            (
+                "jams",
+                match self.jam_phi_mean_deg {
+                    Some(phi) => format!(
+                        "{:.2} per run (tip at {phi:.1}° from the contact normal, mean)",
+                        self.jams_mean
+                    ),
+                    None => format!("{:.2} per run", self.jams_mean),
+                },
+            ),
             ("stick-slip", format!("{:.2} per run", self.stick_slip_mean)),
-            ("sim time", format!("{:.1} s per run", self.sim_time_mean_s)),
+            (
+                "insertions",
+                format!(
+                    "mean {:.1}  median {:.0} per run",
+                    self.insertions_mean, self.insertions_p50
+                ),
+            ),
+            (
+                "sim time",
+                format!(
+                    "{:.1} s per run (median {:.1} s; {:.0} s per metre of contour, median)",
+                    self.sim_time_mean_s, self.sim_time_p50_s, self.sim_time_per_m_p50_s
+                ),
+            ),
             (
                 "wall time",
-                format!("{:.2} s per run", self.wall_time_mean_s),
+                format!(
+                    "{:.2} s per run (longest {:.2} s)",
+                    self.wall_time_mean_s, self.wall_time_max_s
+                ),
             ),
         ];
         for (k, v) in &rows {
@@ -217,6 +281,34 @@ mod tests {
     use crate::batch::{RandomSpec, random_worlds};
     use crate::eval::{Backend, RunSettings, run_world};
     use crate::world::Family;
+
+    #[test]
+    fn the_jam_angle_weighs_every_jam_and_reads_none_without_one() {
+        let world = random_worlds(RandomSpec {
+            count: 1,
+            family: Family::Pits,
+            seed: 3,
+        })
+        .remove(0);
+        let settings = RunSettings {
+            backend: Backend::Ideal,
+            ..RunSettings::default()
+        };
+        let quiet = run_world(&world, &settings).record;
+        assert_eq!(jam_phi_mean_deg(std::slice::from_ref(&quiet)), None);
+        let (mut one, mut three) = (quiet.clone(), quiet.clone());
+        one.jam_phi_hist[6] = 1;
+        one.jam_phi_sum_deg = 30.0;
+        three.jam_phi_hist[10] = 3;
+        three.jam_phi_sum_deg = 150.0;
+        let records = [quiet, one, three];
+        assert_eq!(jam_phi_mean_deg(&records), Some(45.0));
+        let s = Summary::of(&records, &SuccessCriteria::default());
+        assert!(
+            s.to_string()
+                .contains("(tip at 45.0° from the contact normal, mean)")
+        );
+    }
 
     #[test]
     fn non_complete_runs_are_grouped_by_reason() {
