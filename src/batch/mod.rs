@@ -37,7 +37,7 @@ pub use shard::{Shard, SlurmArrayEnv};
 pub use spec::{RandomSpec, random_worlds};
 pub use stats::{percentile, round_sig, wilson_interval};
 pub use stick_slip::{StickSlipLine, stick_slip_lines};
-pub use summary::{Summary, reasons, reasons_line};
+pub use summary::{Summary, jam_phi_mean_deg, reasons, reasons_line};
 pub use sweep::{
     GridPoint, Setting, SweepRow, drive_name, parse_drive, parse_list, settings, sweep_rows,
 };
