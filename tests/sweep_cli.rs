@@ -6,34 +6,9 @@ mod common;
 
 use common::text;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
-/// Run the binary from the repository root, without any Slurm variable of the caller's.
-fn pullsense(args: &[&str]) -> Output {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_pullsense"));
-    for (k, _) in std::env::vars().filter(|(k, _)| k.starts_with("SLURM_")) {
-        c.env_remove(k);
-    }
-    c.args(args).current_dir(common::root()).output().unwrap()
-}
-
-fn ok(o: &Output) {
-    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
-}
-
-/// A refusal: exit 2 and one line on stderr holding every one of `needles`.
-fn refused(o: &Output, needles: &[&str]) {
-    let err = text(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert_eq!(err.trim().lines().count(), 1, "{err}");
-    for n in needles {
-        assert!(err.contains(n), "`{n}` not in: {err}");
-    }
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
+use common::{ok, pullsense, refused, s};
 
 /// An ideal sweep over v-groove with the given grid flags, plus `extra`.
 fn sweep(grid: &[&str], extra: &[&str]) -> Output {

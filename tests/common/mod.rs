@@ -52,6 +52,35 @@ pub fn run(args: &[&str]) -> std::process::Output {
         .unwrap()
 }
 
+/// Run the binary from the repository root, without any Slurm variable of the caller's.
+pub fn pullsense(args: &[&str]) -> std::process::Output {
+    let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_pullsense"));
+    for (k, _) in std::env::vars().filter(|(k, _)| k.starts_with("SLURM_")) {
+        c.env_remove(k);
+    }
+    c.args(args).current_dir(root()).output().unwrap()
+}
+
+/// The process exited 0 (else its stderr is the message).
+pub fn ok(o: &std::process::Output) {
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+}
+
+/// A refusal: exit 2 and one line on stderr holding every one of `needles`.
+pub fn refused(o: &std::process::Output, needles: &[&str]) {
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    for n in needles {
+        assert!(err.contains(n), "`{n}` not in: {err}");
+    }
+}
+
+/// A path as `&str`.
+pub fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
 /// Bytes from a process as text.
 pub fn text(b: &[u8]) -> String {
     String::from_utf8_lossy(b).into_owned()
