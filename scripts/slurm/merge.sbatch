@@ -5,8 +5,9 @@
 #   sbatch --dependency=afterok:ARRAY_JOB_ID scripts/slurm/merge.sbatch sweep DIR SWEEP-FLAGS...
 #
 # Merges DIR/shard-*.jsonl into DIR/runs.jsonl (`pullsense merge`: one batch, every index once)
-# and prints the summary. For a sweep it then writes DIR/sweep.csv, DIR/sweep.svg and the
-# recommended tau0 bands from the merged runs (`pullsense sweep SWEEP-FLAGS --from-runs`), exactly
+# and prints the summary. For a sweep it then writes DIR/sweep.csv, DIR/sweep.svg,
+# DIR/stick-slip.svg, DIR/jam-map.svg (unless the only strategy is naive, which has no map) and
+# the recommended bands from the merged runs (`pullsense sweep SWEEP-FLAGS --from-runs`), exactly
 # as the sweep on one machine does. PULLSENSE names the binary (default: pullsense on PATH).
 #SBATCH --job-name=pullsense-merge
 #SBATCH --ntasks=1
@@ -27,8 +28,20 @@ fi
 case "$kind" in
 batch) ;;
 sweep)
+    pictures=(--plot "$dir/sweep.svg" --stick-slip-plot "$dir/stick-slip.svg")
+    prev=
+    naive_only=
+    for a in "$@"; do
+        if [ "$a" = "--strategy=naive" ] || { [ "$prev" = "--strategy" ] && [ "$a" = naive ]; }; then
+            naive_only=1
+        fi
+        prev=$a
+    done
+    if [ -z "$naive_only" ]; then
+        pictures+=(--jam-map "$dir/jam-map.svg")
+    fi
     "$pullsense" sweep "$@" --from-runs "$dir/runs.jsonl" \
-        --out "$dir/sweep.csv" --plot "$dir/sweep.svg"
+        --out "$dir/sweep.csv" "${pictures[@]}"
     ;;
 *)
     echo "error: the first argument is batch or sweep, not \`$kind\`" >&2
