@@ -55,9 +55,14 @@ fn world_digest(world: &World) -> u64 {
     Fnv::of(&serde_json::to_vec(&file).expect("a world file serialises"))
 }
 
+/// Everything that makes a run what it is. The `[success]` criteria are left out: they judge
+/// records after the run and change nothing in it, so a batch can be re-judged (`sweep
+/// --from-runs` under other criteria) without running it again.
 fn settings_digest(s: &RunSettings) -> u64 {
-    let text = serde_json::to_vec(&(s.backend, s.strategy, &s.config, s.seed))
-        .expect("settings serialise");
+    let mut config = s.config.clone();
+    config.success = crate::config::SuccessCriteria::default();
+    let text =
+        serde_json::to_vec(&(s.backend, s.strategy, &config, s.seed)).expect("settings serialise");
     Fnv::of(&text)
 }
 
@@ -168,6 +173,20 @@ mod tests {
         assert!(a.differs_from(&two).unwrap().contains("2 shards"));
         let half = a.for_shard(Shard::new(1, 2).unwrap());
         assert_eq!(half.differs_from(&two), None, "same batch, other shard");
+    }
+
+    #[test]
+    fn the_success_criteria_are_not_part_of_a_runs_identity() {
+        let a = BatchTag::of(&jobs(1, 0), Shard::WHOLE);
+        let mut judged = jobs(1, 0);
+        for j in &mut judged {
+            j.settings.config.success.max_pushing_slide_m = 10.0;
+        }
+        assert_eq!(BatchTag::of(&judged, Shard::WHOLE), a);
+        for j in &mut judged {
+            j.settings.config.rig.mu_s = 0.9;
+        }
+        assert!(BatchTag::of(&judged, Shard::WHOLE).settings != a.settings);
     }
 
     #[test]
