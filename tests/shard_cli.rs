@@ -9,7 +9,7 @@ use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use common::{ok, pullsense, refused, s};
+use common::{bands, csv_rows, ok, pullsense, refused, s};
 
 const WORLDS: [&str; 2] = ["random:6:mixed@30", "worlds/v-groove.toml"];
 
@@ -108,25 +108,6 @@ fn sweep(extra: &[&str]) -> Output {
     args.extend(["--backend", "ideal", "--threads", "1"]);
     args.extend_from_slice(extra);
     pullsense(&args)
-}
-
-/// The lines of a sweep's output from the recommended bands on, without the paths and wall time.
-fn bands(o: &Output) -> Vec<String> {
-    text(&o.stdout)
-        .lines()
-        .skip_while(|l| !l.starts_with("recommended"))
-        .filter(|l| !l.contains("wrote") && !l.contains(" s wall"))
-        .map(String::from)
-        .collect()
-}
-
-/// CSV rows without the last column (mean wall time).
-fn csv_rows(path: &Path) -> Vec<String> {
-    std::fs::read_to_string(path)
-        .unwrap()
-        .lines()
-        .map(|l| l.rsplit_once(',').unwrap().0.to_string())
-        .collect()
 }
 
 #[test]

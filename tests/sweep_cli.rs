@@ -8,7 +8,7 @@ use common::text;
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
-use common::{ok, pullsense, refused, s};
+use common::{bands, csv_rows, ok, pullsense, refused, s};
 
 /// An ideal sweep over v-groove with the given grid flags, plus `extra`.
 fn sweep(grid: &[&str], extra: &[&str]) -> Output {
@@ -26,25 +26,6 @@ fn csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
         .lines()
         .map(|l| l.split(',').map(String::from).collect::<Vec<String>>());
     (lines.next().unwrap(), lines.collect())
-}
-
-/// CSV lines without the last column (mean wall time).
-fn csv_rows(path: &Path) -> Vec<String> {
-    std::fs::read_to_string(path)
-        .unwrap()
-        .lines()
-        .map(|l| l.rsplit_once(',').unwrap().0.to_string())
-        .collect()
-}
-
-/// The lines of a sweep's output from the recommended bands on, without the paths and wall time.
-fn bands(o: &Output) -> Vec<String> {
-    text(&o.stdout)
-        .lines()
-        .skip_while(|l| !l.starts_with("recommended"))
-        .filter(|l| !l.contains("wrote") && !l.contains(" s wall"))
-        .map(String::from)
-        .collect()
 }
 
 const GRID: [&str; 12] = [

@@ -81,6 +81,25 @@ pub fn s(p: &Path) -> &str {
     p.to_str().unwrap()
 }
 
+/// The lines of a sweep's output from the recommended bands on, without the paths and wall time.
+pub fn bands(o: &std::process::Output) -> Vec<String> {
+    text(&o.stdout)
+        .lines()
+        .skip_while(|l| !l.starts_with("recommended"))
+        .filter(|l| !l.contains("wrote") && !l.contains(" s wall"))
+        .map(String::from)
+        .collect()
+}
+
+/// A CSV's lines without the last column (mean wall time, the one allowed to differ).
+pub fn csv_rows(path: &Path) -> Vec<String> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .map(|l| l.rsplit_once(',').unwrap().0.to_string())
+        .collect()
+}
+
 /// Bytes from a process as text.
 pub fn text(b: &[u8]) -> String {
     String::from_utf8_lossy(b).into_owned()
