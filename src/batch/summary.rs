@@ -136,6 +136,9 @@ impl Summary {
         let shape = col(|r| r.metrics.shape_error_max_m);
         let slide = col(|r| r.pushing_slide_m);
         let approach = col(|r| r.approach_slide_m);
+        let insertions = col(|r| r.insertions as f64);
+        let sim = col(|r| r.sim_time_s);
+        let wall = col(|r| r.wall_time_s);
         Summary {
             runs: n,
             successes,
@@ -162,10 +165,10 @@ impl Summary {
             jams_mean: mean(&col(|r| r.jam_events as f64)),
             jam_phi_mean_deg: jam_phi_mean_deg(records),
             stick_slip_mean: mean(&col(|r| r.stick_slip_events as f64)),
-            insertions_mean: mean(&col(|r| r.insertions as f64)),
-            insertions_p50: percentile(&col(|r| r.insertions as f64), 0.5),
-            sim_time_mean_s: mean(&col(|r| r.sim_time_s)),
-            sim_time_p50_s: percentile(&col(|r| r.sim_time_s), 0.5),
+            insertions_mean: mean(&insertions),
+            insertions_p50: percentile(&insertions, 0.5),
+            sim_time_mean_s: mean(&sim),
+            sim_time_p50_s: percentile(&sim, 0.5),
             sim_time_per_m_p50_s: percentile(
                 &col(|r| {
                     if r.metrics.contour_length_m > 0.0 {
@@ -176,8 +179,8 @@ impl Summary {
                 }),
                 0.5,
             ),
-            wall_time_mean_s: mean(&col(|r| r.wall_time_s)),
-            wall_time_max_s: percentile(&col(|r| r.wall_time_s), 1.0),
+            wall_time_mean_s: mean(&wall),
+            wall_time_max_s: percentile(&wall, 1.0),
         }
     }
 }
