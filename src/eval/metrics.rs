@@ -38,6 +38,20 @@ fn polyline_length(p: &[Vec2]) -> f64 {
     p.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
 }
 
+/// The union of contour intervals `(lid, s0, s1)`: overlapping or touching intervals on one lid
+/// become one, sorted by lid and start.
+fn merge_intervals(mut v: Vec<(usize, f64, f64)>) -> Vec<(usize, f64, f64)> {
+    v.sort_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    let mut out: Vec<(usize, f64, f64)> = Vec::with_capacity(v.len());
+    for (k, s0, s1) in v {
+        match out.last_mut() {
+            Some(last) if last.0 == k && s0 <= last.2 => last.2 = last.2.max(s1),
+            _ => out.push((k, s0, s1)),
+        }
+    }
+    out
+}
+
 /// Score `exp` on `world` against `touch` (computed for the probe the run used).
 pub fn score(world: &World, touch: &Touchability, exp: &Exploration) -> Metrics {
     let tol = world.eps().max(1e-3);
@@ -92,8 +106,9 @@ pub fn score(world: &World, touch: &Touchability, exp: &Exploration) -> Metrics 
         }
         (best.0, best.1, best.2)
     };
-    for w in &exp.w3 {
-        let (k, s0, s1) = stretch(w[0], w[1]);
+    // Overlapping W3 areas claim one stretch once: the union of their intervals per lid.
+    let claimed = merge_intervals(exp.w3.iter().map(|w| stretch(w[0], w[1])).collect());
+    for &(k, s0, s1) in &claimed {
         m.w3_length_m += s1 - s0;
         let lid = &touch.lids[k];
         let n = ((s1 - s0) / SAMPLE_M).ceil().max(1.0) as usize;
@@ -119,4 +134,62 @@ pub fn score(world: &World, touch: &Touchability, exp: &Exploration) -> Metrics 
     m.shape_error_max_m = worst;
     m.shape_error_mean_m = if count > 0 { sum / count as f64 } else { 0.0 };
     m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::ProbeShape;
+    use crate::oracle::{OracleConfig, touchability};
+
+    fn v_groove() -> (World, Touchability, Polyline) {
+        let w = World::from_toml_str(include_str!("../../worlds/v-groove.toml"), "v-groove.toml")
+            .unwrap();
+        let shape = ProbeShape {
+            length_m: 0.2,
+            radius_m: 0.001,
+        };
+        let t = touchability(&w, shape, &OracleConfig::default());
+        let c = w.lid_contour(w.lids()[0]);
+        (w, t, c)
+    }
+
+    #[test]
+    fn overlapping_w3_areas_count_once() {
+        let (w, t, c) = v_groove();
+        let l = c.length();
+        let (a, b, mid) = (
+            c.point_at(0.2 * l),
+            c.point_at(0.6 * l),
+            c.point_at(0.4 * l),
+        );
+        let mut one = Exploration::empty();
+        one.w3 = vec![[a, b]];
+        let mut twice = Exploration::empty();
+        twice.w3 = vec![[a, b], [b, a], [mid, b]];
+        let m1 = score(&w, &t, &one);
+        let m2 = score(&w, &t, &twice);
+        assert!(
+            (m1.w3_length_m - 0.4 * l).abs() < 1e-6,
+            "{}",
+            m1.w3_length_m
+        );
+        assert!((m2.w3_length_m - m1.w3_length_m).abs() < 1e-9);
+        assert!((m2.false_w3_m - m1.false_w3_m).abs() < 1e-9);
+        // The v-groove is touchable everywhere: the whole claim is false.
+        assert!(m1.false_w3_m > 0.39 * l, "{}", m1.false_w3_m);
+    }
+
+    #[test]
+    fn disjoint_w3_areas_add_up() {
+        let (w, t, c) = v_groove();
+        let l = c.length();
+        let mut e = Exploration::empty();
+        e.w3 = vec![
+            [c.point_at(0.1 * l), c.point_at(0.2 * l)],
+            [c.point_at(0.5 * l), c.point_at(0.8 * l)],
+        ];
+        let m = score(&w, &t, &e);
+        assert!((m.w3_length_m - 0.4 * l).abs() < 1e-6, "{}", m.w3_length_m);
+    }
 }
