@@ -110,7 +110,9 @@ fn pulling_succeeds_at_every_friction_setting() {
             assert!(m.coverage >= 0.95, "{what}");
             assert!(r.pushing_slide_m <= 1e-3, "{what}");
             assert_eq!(r.jam_events, 0, "{what}");
-            assert!(m.shape_error_max_m <= 2e-3, "{what}");
+            // Sensed points are on the surface (the lateral offset): measured at most 0.38 mm
+            // here (random-mixed-9 at (1.0, 0.8)), against the 1 mm radius they sat off before.
+            assert!(m.shape_error_max_m <= 5e-4, "{what}");
             assert!(r.succeeded(&success), "{what}");
         }
     }

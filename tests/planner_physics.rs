@@ -36,7 +36,13 @@ fn a_probe_standing_normal_to_a_tread_is_tilted_and_the_steps_are_traced() {
         "pushing slide {}",
         r.pushing_slide_m
     );
-    assert!(r.metrics.shape_error_max_m <= 2e-3);
+    // The sensed points are the contacts on the probe's surface (axis point plus the lateral
+    // offset), not its axis 1 mm off: measured 0.17 mm.
+    assert!(
+        r.metrics.shape_error_max_m <= 3e-4,
+        "shape error {}",
+        r.metrics.shape_error_max_m
+    );
     assert!(r.areas_registered < 100, "{} areas", r.areas_registered);
 }
 

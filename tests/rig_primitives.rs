@@ -40,6 +40,7 @@ fn a_hundred_random_insertions_never_pass_through_a_surface() {
     let files = common::world_files();
     let mut done = 0;
     let mut contacts = 0;
+    let mut worst_axis = 0.0f64;
     while done < 100 {
         let w = common::load(&files[done % files.len()]);
         let cfg = RigConfig::default();
@@ -74,6 +75,18 @@ fn a_hundred_random_insertions_never_pass_through_a_surface() {
             w.name(),
             rig.instruments().max_penetration_m
         );
+        // Each tactile contact's point (axis place plus lateral offset) is on the surface; the
+        // axis point alone sits up to the radius off it.
+        for c in &out.sensors.contacts {
+            let on = w.surface().project(out.sensors.contact_point(c)).1;
+            let axis = w.surface().project(out.sensors.point_at(c.s_m)).1;
+            assert!(
+                on < 1.5e-4,
+                "{}: contact point {on} m off the surface",
+                w.name()
+            );
+            worst_axis = worst_axis.max(axis);
+        }
         if out.end == MotionEnd::Contact {
             contacts += 1;
         } else {
@@ -82,6 +95,11 @@ fn a_hundred_random_insertions_never_pass_through_a_surface() {
         done += 1;
     }
     assert!(contacts >= 90, "only {contacts} of 100 insertions touched");
+    let r = RigConfig::default().probe.radius_m;
+    assert!(
+        worst_axis > 0.5 * r,
+        "the axis points were all within {worst_axis} m: the offset was never needed"
+    );
 }
 
 #[test]

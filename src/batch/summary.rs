@@ -4,6 +4,7 @@
 use super::{percentile, wilson_interval};
 use crate::config::SuccessCriteria;
 use crate::eval::{Reason, RunRecord, RunStatus};
+use crate::planner::PrimitiveTime;
 use serde::Serialize;
 use std::fmt;
 
@@ -65,6 +66,8 @@ pub struct Summary {
     /// Simulated time per metre of contour (median over the runs), s/m: the robot time a metre
     /// of surface costs. Times the trace speed, the ratio to the single-trace bound.
     pub sim_time_per_m_p50_s: f64,
+    /// Simulated time summed over the runs, by kind of primitive, seconds.
+    pub time_by_primitive: PrimitiveTime,
     /// Wall time per run (mean), seconds.
     pub wall_time_mean_s: f64,
     /// The longest run's wall time, seconds.
@@ -125,6 +128,22 @@ pub fn jam_phi_mean_deg(records: &[RunRecord]) -> Option<f64> {
     (n > 0).then(|| sum / n as f64)
 }
 
+/// The share of the runs' primitive time each kind took, largest first, e.g.
+/// `insert 41%  trace 22%  …`; `none` when no time was recorded.
+fn time_split_line(t: &PrimitiveTime) -> String {
+    let total = t.total_s();
+    if total <= 0.0 {
+        return "none".to_string();
+    }
+    let mut parts = t.parts();
+    parts.sort_by(|a, b| b.1.total_cmp(&a.1));
+    parts
+        .iter()
+        .map(|(k, v)| format!("{k} {:.0}%", 100.0 * v / total))
+        .collect::<Vec<_>>()
+        .join("  ")
+}
+
 impl Summary {
     /// Summarise `records` under `success`.
     pub fn of(records: &[RunRecord], success: &SuccessCriteria) -> Summary {
@@ -179,6 +198,10 @@ impl Summary {
                 }),
                 0.5,
             ),
+            time_by_primitive: records.iter().fold(PrimitiveTime::default(), |mut t, r| {
+                t.add(&r.time_by_primitive);
+                t
+            }),
             wall_time_mean_s: mean(&wall),
             wall_time_max_s: percentile(&wall, 1.0),
         }
@@ -187,7 +210,7 @@ impl Summary {
 
 impl fmt::Display for Summary {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let rows: [(&str, String); 12] = [
+        let rows: [(&str, String); 13] = [
             (
                 "runs",
                 format!(
@@ -263,6 +286,7 @@ impl fmt::Display for Summary {
                     self.sim_time_mean_s, self.sim_time_p50_s, self.sim_time_per_m_p50_s
                 ),
             ),
+            ("time split", time_split_line(&self.time_by_primitive)),
             (
                 "wall time",
                 format!(
@@ -311,6 +335,35 @@ mod tests {
             s.to_string()
                 .contains("(tip at 45.0° from the contact normal, mean)")
         );
+    }
+
+    #[test]
+    fn the_time_split_accounts_for_the_run_and_reads_none_without_time() {
+        let world = random_worlds(RandomSpec {
+            count: 1,
+            family: Family::Pits,
+            seed: 3,
+        })
+        .remove(0);
+        let settings = RunSettings {
+            backend: Backend::Ideal,
+            ..RunSettings::default()
+        };
+        let r = run_world(&world, &settings).record;
+        let t = r.time_by_primitive;
+        assert!(t.swing_s > 0.0 && t.trace_s > 0.0, "{t:?}");
+        assert!(
+            (t.total_s() - r.sim_time_s).abs() <= 0.01 * r.sim_time_s,
+            "{} of {} s",
+            t.total_s(),
+            r.sim_time_s
+        );
+        let line = Summary::of(std::slice::from_ref(&r), &SuccessCriteria::default()).to_string();
+        assert!(line.contains("time split       "), "{line}");
+        let mut none = r.clone();
+        none.time_by_primitive = PrimitiveTime::default();
+        let line = Summary::of(&[none], &SuccessCriteria::default()).to_string();
+        assert!(line.contains("time split       none"), "{line}");
     }
 
     #[test]

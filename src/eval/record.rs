@@ -3,7 +3,7 @@
 use super::Metrics;
 use super::run::{Backend, Strategy};
 use crate::config::SuccessCriteria;
-use crate::planner::{CaseCounts, FoundBy, Reason};
+use crate::planner::{CaseCounts, FoundBy, PrimitiveTime, Reason};
 use serde::{Deserialize, Serialize};
 
 /// How a run ended, as recorded.
@@ -115,6 +115,9 @@ pub struct RunRecord {
     /// Which pass family entered, or which fallback rescued, how many areas.
     #[serde(default)]
     pub found_by: FoundBy,
+    /// Simulated time spent in each kind of primitive (0 for the naive baseline).
+    #[serde(default)]
+    pub time_by_primitive: PrimitiveTime,
     /// Simulated time, seconds.
     pub sim_time_s: f64,
     /// Steps (physics steps, or geometric steps on the ideal backend).

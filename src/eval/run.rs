@@ -202,6 +202,7 @@ fn run(
         primitives: 0,
         cases: Default::default(),
         found_by: Default::default(),
+        time_by_primitive: Default::default(),
         sim_time_s: 0.0,
         steps: 0,
         wall_time_s: 0.0,
@@ -311,6 +312,7 @@ fn run(
     record.primitives = c.primitives;
     record.cases = exp.cases;
     record.found_by = exp.found_by.clone();
+    record.time_by_primitive = exp.time;
     record.sim_time_s = sim_time;
     record.steps = steps;
     record.wall_time_s = t0.elapsed().as_secs_f64();

@@ -114,6 +114,7 @@ impl IdealProbe {
                 s_m: h.s_m,
                 face: h.face,
                 normal_force_n: IDEAL_FORCE_N,
+                offset_m: 0.0,
             })
             .collect();
         self.sensors = Sensors {

@@ -1,14 +1,45 @@
 //! Unknown areas: the `(A, B, posture1, posture2)` records and their orientation rule.
 
 use crate::geometry::{Vec2, cross};
+use crate::probe::{Sensors, TactileContact};
 
 /// A probe posture at the moment a point was found: the end joint and the contact point.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Posture {
     /// End-joint position, metres.
     pub joint: Vec2,
-    /// The contact point, metres.
+    /// The contact point on the probe's axis, metres: what the planner's geometry uses (a
+    /// zero-thickness probe in the surface offset by the probe's radius).
     pub contact: Vec2,
+    /// The same contact on the probe's surface (axis point plus the sensed lateral offset),
+    /// metres: what `W1` records. Equal to `contact` where no contact was sensed.
+    pub surface: Vec2,
+}
+
+impl Posture {
+    /// A posture whose contact was not sensed as such (a stand-in, a grazing touch): its surface
+    /// point is its axis point.
+    pub fn new(joint: Vec2, contact: Vec2) -> Posture {
+        Posture {
+            joint,
+            contact,
+            surface: contact,
+        }
+    }
+
+    /// The posture of `s` at contact `c`.
+    pub fn sensed(s: &Sensors, c: &TactileContact) -> Posture {
+        Posture {
+            joint: s.joint_pos,
+            contact: s.point_at(c.s_m),
+            surface: s.contact_point(c),
+        }
+    }
+
+    /// The posture of `s` at its tip contact, if the tip touches.
+    pub fn tip(s: &Sensors) -> Option<Posture> {
+        s.tip().map(|c| Posture::sensed(s, c))
+    }
 }
 
 /// An unknown area: the contour between `a` (`A`) and `b` (`B`) is not yet known. `posture_a`
@@ -123,10 +154,7 @@ mod tests {
     use proptest::prelude::*;
 
     fn posture(j: (f64, f64), c: (f64, f64)) -> Posture {
-        Posture {
-            joint: v2(j.0, j.1),
-            contact: v2(c.0, c.1),
-        }
+        Posture::new(v2(j.0, j.1), v2(c.0, c.1))
     }
 
     #[test]

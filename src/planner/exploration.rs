@@ -3,6 +3,7 @@
 
 use super::area::Area;
 use super::config::{Fallback, PassFamily};
+use super::primitive_time::PrimitiveTime;
 use super::reason::Reason;
 use crate::geometry::Vec2;
 use serde::{Deserialize, Serialize};
@@ -165,6 +166,8 @@ pub struct Exploration {
     pub postures: Vec<(Vec2, Vec2)>,
     /// The counters.
     pub counters: PlannerCounters,
+    /// Simulated time spent in each kind of primitive.
+    pub time: PrimitiveTime,
     /// The tracing cases.
     pub cases: CaseCounts,
     /// The case of each tracing motion, in order (`None` for a trace from an area's end that
@@ -193,6 +196,7 @@ impl Exploration {
             unknown: Vec::new(),
             postures: Vec::new(),
             counters: PlannerCounters::default(),
+            time: PrimitiveTime::default(),
             cases: CaseCounts::default(),
             trace_cases: Vec::new(),
             found_by: FoundBy::default(),

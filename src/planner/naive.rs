@@ -82,7 +82,7 @@ impl Lid<'_> {
     }
 
     fn tip_point(s: &Sensors) -> Option<Vec2> {
-        s.tip().map(|t| s.point_at(t.s_m))
+        s.tip_point()
     }
 
     /// Insert straight down a quarter of the lid from `A0` and trace towards `end`; whether the

@@ -202,14 +202,8 @@ mod tests {
         let area = Area {
             a: v2(-0.05, -0.1),
             b: v2(0.05, -0.1),
-            posture_a: Some(Posture {
-                joint: v2(-0.15, 0.1),
-                contact: v2(-0.05, -0.1),
-            }),
-            posture_b: Some(Posture {
-                joint: v2(0.15, 0.1),
-                contact: v2(0.05, -0.1),
-            }),
+            posture_a: Some(Posture::new(v2(-0.15, 0.1), v2(-0.05, -0.1))),
+            posture_b: Some(Posture::new(v2(0.15, 0.1), v2(0.05, -0.1))),
         };
         assert!(matches!(g_region(&area), GRegion::Polygon(_)));
         let pass = initial_pass(&area, lid()).unwrap();
@@ -222,14 +216,8 @@ mod tests {
         let area = Area {
             a: v2(-0.05, -0.1),
             b: v2(0.05, -0.1),
-            posture_a: Some(Posture {
-                joint: v2(0.1, 0.1),
-                contact: v2(-0.05, -0.1),
-            }),
-            posture_b: Some(Posture {
-                joint: v2(-0.1, 0.1),
-                contact: v2(0.05, -0.1),
-            }),
+            posture_a: Some(Posture::new(v2(0.1, 0.1), v2(-0.05, -0.1))),
+            posture_b: Some(Posture::new(v2(-0.1, 0.1), v2(0.05, -0.1))),
         };
         let GRegion::TwoTriangles { apex, .. } = g_region(&area) else {
             panic!("not two triangles")
@@ -242,10 +230,7 @@ mod tests {
 
     #[test]
     fn single_posture_areas_have_no_pass() {
-        let p = Posture {
-            joint: v2(0.0, 0.1),
-            contact: v2(0.0, -0.1),
-        };
+        let p = Posture::new(v2(0.0, 0.1), v2(0.0, -0.1));
         let area = Area {
             a: v2(-0.01, -0.1),
             b: v2(0.01, -0.1),

@@ -24,6 +24,11 @@ pub struct TactileContact {
     pub face: Face,
     /// Normal force, newtons (positive, pressing on the probe).
     pub normal_force_n: f64,
+    /// Lateral offset of the contact point from the probe axis, metres, positive to the left
+    /// (looking from the end joint along the probe): the side faces read plus or minus the
+    /// probe's radius, the round tip cap anything between. 0 for a probe of no thickness.
+    #[serde(default)]
+    pub offset_m: f64,
 }
 
 /// One snapshot of every sensor.
@@ -60,6 +65,16 @@ impl Sensors {
     /// The world point of a contact at distance `s_m` along the probe axis.
     pub fn point_at(&self, s_m: f64) -> Vec2 {
         self.joint_pos + self.probe_dir * s_m
+    }
+    /// The world point where contact `c` touches the probe's surface: its place along the axis
+    /// and its lateral offset.
+    pub fn contact_point(&self, c: &TactileContact) -> Vec2 {
+        let left = Vec2::new(-self.probe_dir.y, self.probe_dir.x);
+        self.point_at(c.s_m) + left * c.offset_m
+    }
+    /// The tip contact's point on the probe's surface, if the tip touches.
+    pub fn tip_point(&self) -> Option<Vec2> {
+        self.tip().map(|t| self.contact_point(t))
     }
     /// The probe's absolute angle, radians.
     pub fn probe_angle(&self) -> f64 {

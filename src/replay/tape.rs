@@ -170,7 +170,7 @@ impl Tape {
     /// A sensor sample the planner saw (`at_end`: the one a primitive returned).
     pub fn sensors(&mut self, s: &Sensors, at_end: bool) {
         for c in &s.contacts {
-            let p = s.point_at(c.s_m);
+            let p = s.contact_point(c);
             let near = self
                 .sensed
                 .iter()
@@ -198,7 +198,7 @@ impl Tape {
             .contacts
             .iter()
             .map(|c| ContactMark {
-                point: s.point_at(c.s_m),
+                point: s.contact_point(c),
                 normal_n: c.normal_force_n,
                 tangential_n: 0.0,
                 force: None,

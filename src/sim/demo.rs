@@ -58,7 +58,7 @@ pub fn run_demo(world: &World, cfg: &RigConfig) -> Result<DemoReport, RigError> 
             match s.tip() {
                 Some(tip) => {
                     lost = 0;
-                    traced.push(s.point_at(tip.s_m));
+                    traced.push(s.contact_point(tip));
                 }
                 None => lost += 1,
             }

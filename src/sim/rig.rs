@@ -54,6 +54,8 @@ pub struct RigContact {
     pub penetration_m: f64,
     /// Distance from the end joint along the probe axis, metres.
     pub s_m: f64,
+    /// Lateral offset of the contact from the probe axis, metres, positive to the left.
+    pub offset_m: f64,
     /// Face of the probe.
     pub face: Face,
     /// Tangential slip speed at the point, m/s.
@@ -347,6 +349,7 @@ impl Rig {
                     let d = point - joint_pos;
                     torque += d.x * f.y - d.y * f.x;
                     contacts.push(RigContact {
+                        offset_m: local.y as f64,
                         point,
                         normal_force_n: imp / dt,
                         force_on_probe: f,
@@ -378,6 +381,7 @@ impl Rig {
                 s_m: s,
                 face: c.face,
                 normal_force_n: force,
+                offset_m: c.offset_m,
             });
         }
         let torque_noise = self.gauss(self.cfg.torque_noise_nm);

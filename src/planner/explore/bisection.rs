@@ -39,14 +39,11 @@ impl Run<'_> {
                 .rotate_by(-turn.sign() * self.cfg.motion.divide_frac * sw.travelled);
             let ins = self.probe.insert(reach);
             let s = self.probe.sensors();
-            let Some(tip) = super::tip_point(s).filter(|_| ins.end == MotionEnd::Contact) else {
+            let Some(tip) = Posture::tip(s).filter(|_| ins.end == MotionEnd::Contact) else {
                 break;
             };
-            let moved = (tip - current.contact).norm();
-            current = Posture {
-                joint: s.joint_pos,
-                contact: tip,
-            };
+            let moved = (tip.contact - current.contact).norm();
+            current = tip;
             if moved < self.cfg.converge_eps_frac * self.scale.eps {
                 break;
             }

@@ -42,6 +42,9 @@ pub(super) enum TraceStop {
 pub(super) struct Traced {
     /// The tip's contact points (ending at `P_fin` when it was reached).
     pub line: Vec<Vec2>,
+    /// The same stretch as sensed on the probe's surface (each tip contact's axis point plus its
+    /// lateral offset): what `W1` records. The planner plans with `line`.
+    pub surface: Vec<Vec2>,
     /// The last posture with the tip on the traced stretch.
     pub last: Posture,
     /// Why it stopped.
@@ -59,6 +62,8 @@ impl Traced {
 #[derive(Debug, Clone)]
 pub(super) struct TraceWatch {
     fin: Vec2,
+    /// `P_fin` on the probe's surface, as the posture that found it sensed it.
+    fin_surface: Vec2,
     v: Vec2,
     reach_m: f64,
     jump_m: f64,
@@ -67,14 +72,17 @@ pub(super) struct TraceWatch {
     /// Case 3 applies (the pulling law); the pushing law pushes on.
     stop_pushing: bool,
     missing: usize,
+    /// The latest tip contact on the probe's surface.
+    surface_now: Option<Vec2>,
     traced: Traced,
 }
 
 impl TraceWatch {
-    /// A watch for a trace from `start` along `v` towards `fin`.
-    pub fn new(start: Posture, v: Vec2, fin: Vec2, cfg: &PlannerConfig, eps: f64) -> TraceWatch {
+    /// A watch for a trace from `start` along `v` towards `fin` (`fin.contact` is `P_fin`).
+    pub fn new(start: Posture, v: Vec2, fin: Posture, cfg: &PlannerConfig, eps: f64) -> TraceWatch {
         TraceWatch {
-            fin,
+            fin: fin.contact,
+            fin_surface: fin.surface,
             v,
             reach_m: cfg.trace.reach_eps * eps,
             jump_m: cfg.trace.jump_eps * eps,
@@ -82,8 +90,10 @@ impl TraceWatch {
             lost_samples: cfg.trace.lost_samples,
             stop_pushing: cfg.tracing_law == TracingLaw::Pulling,
             missing: 0,
+            surface_now: None,
             traced: Traced {
                 line: vec![start.contact],
+                surface: vec![start.surface],
                 last: start,
                 stop: TraceStop::Ended,
             },
@@ -99,6 +109,9 @@ impl TraceWatch {
         // Case 1: the tip has reached P_fin. (The probe's side passing by P_fin is not enough:
         // the stretch between the tip and P_fin would be claimed untouched.)
         let tip = s.tip().map(|t| s.point_at(t.s_m));
+        if let Some(p) = s.tip_point() {
+            self.surface_now = Some(p);
+        }
         if tip.is_some_and(|t| (t - self.fin).norm() < self.reach_m) {
             return stop(self, TraceStop::Reached);
         }
@@ -106,21 +119,24 @@ impl TraceWatch {
             return stop(self, TraceStop::Pushing);
         }
         let side = s.contacts.iter().find(|c| c.face != Face::Tip);
+        let surface_now = self.surface_now.unwrap_or_default();
         let posture = |contact| Posture {
             joint: s.joint_pos,
             contact,
+            surface: surface_now,
         };
         match (tip, side) {
             (Some(tip), None) if (tip - self.traced.last.contact).norm() <= self.jump_m => {
                 self.missing = 0;
                 if (tip - *self.traced.line.last().unwrap()).norm() > self.spacing_m {
                     self.traced.line.push(tip);
+                    self.traced.surface.extend(self.surface_now);
                 }
                 self.traced.last = posture(tip);
                 TraceControl::Continue
             }
             (Some(tip), None) => stop(self, TraceStop::Jumped(posture(tip))),
-            (_, Some(c)) => stop(self, TraceStop::Jumped(posture(s.point_at(c.s_m)))),
+            (_, Some(c)) => stop(self, TraceStop::Jumped(Posture::sensed(s, c))),
             (None, None) => {
                 self.missing += 1;
                 // A brief loss is noise; a lasting one means the probe left into free space.
@@ -137,6 +153,7 @@ impl TraceWatch {
     pub fn finish(mut self) -> Traced {
         if self.traced.stop == TraceStop::Reached {
             self.traced.line.push(self.fin);
+            self.traced.surface.push(self.fin_surface);
         }
         self.traced
     }
@@ -213,10 +230,16 @@ mod tests {
                     s_m,
                     face,
                     normal_force_n: 1.0,
+                    offset_m: 0.0,
                 })
                 .collect(),
             ..Sensors::default()
         }
+    }
+
+    /// `P_fin` of the tests: the area's end A, found from straight above.
+    fn fin() -> Posture {
+        Posture::new(v2(-0.05, 0.1), v2(-0.05, -0.1))
     }
 
     /// The area under a level chord at y = -0.1 from x = -0.05 to 0.05 (solid below).
@@ -226,12 +249,9 @@ mod tests {
 
     /// Trace leftwards, pulling (joint moving up-left), from the floor at x = 0, y = -0.12.
     fn watch() -> TraceWatch {
-        let start = Posture {
-            joint: v2(0.0, 0.0),
-            contact: v2(0.0, -0.12),
-        };
+        let start = Posture::new(v2(0.0, 0.0), v2(0.0, -0.12));
         let v = v2(-1.0, 1.0).normalize();
-        TraceWatch::new(start, v, v2(-0.05, -0.1), &PlannerConfig::default(), EPS)
+        TraceWatch::new(start, v, fin(), &PlannerConfig::default(), EPS)
     }
 
     /// Run a watch over samples; return what it traced and how many samples it read.
@@ -330,11 +350,8 @@ mod tests {
             tracing_law: TracingLaw::Pushing,
             ..PlannerConfig::default()
         };
-        let start = Posture {
-            joint: v2(0.0, 0.0),
-            contact: v2(0.0, -0.12),
-        };
-        let w = TraceWatch::new(start, v2(-1.0, 1.0).normalize(), v2(-0.05, -0.1), &cfg, EPS);
+        let start = Posture::new(v2(0.0, 0.0), v2(0.0, -0.12));
+        let w = TraceWatch::new(start, v2(-1.0, 1.0).normalize(), fin(), &cfg, EPS);
         // (The same tip point, the probe now leaning along the motion.)
         let mut s = tip_at(0.0, -0.12);
         s.probe_dir = v2(-1.0, -0.2).normalize();

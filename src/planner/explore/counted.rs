@@ -2,6 +2,7 @@
 //! primitive budget and the counters read), and the posture after each motion is kept.
 
 use super::super::exploration::PlannerCounters;
+use super::super::primitive_time::PrimitiveTime;
 use crate::geometry::Vec2;
 use crate::probe::{
     ArmGeometry, MotionOutcome, Probe, RotationFreedom, Sensors, TraceCommand, TraceControl, Turn,
@@ -12,6 +13,8 @@ pub(super) struct Counted<'a> {
     inner: &'a mut dyn Probe,
     /// Insertions, swings, traces and every primitive (rotation-freedom probes included).
     pub counts: PlannerCounters,
+    /// Simulated time spent in each kind of primitive.
+    pub time: PrimitiveTime,
     /// `(end joint, tip)` after each motion (rotation-freedom probes leave the posture alone).
     pub postures: Vec<(Vec2, Vec2)>,
 }
@@ -21,8 +24,13 @@ impl<'a> Counted<'a> {
         Counted {
             inner,
             counts: PlannerCounters::default(),
+            time: PrimitiveTime::default(),
             postures: Vec::new(),
         }
+    }
+
+    fn now(&self) -> f64 {
+        self.inner.sensors().time_s
     }
 
     fn moved(&mut self, out: MotionOutcome) -> MotionOutcome {
@@ -43,21 +51,30 @@ impl Probe for Counted<'_> {
     }
     fn insert(&mut self, max_distance_m: f64) -> MotionOutcome {
         self.counts.insertions += 1;
+        let t0 = self.now();
         let out = self.inner.insert(max_distance_m);
+        self.time.insert_s += self.now() - t0;
         self.moved(out)
     }
     fn swing(&mut self, turn: Turn, max_angle_rad: f64) -> MotionOutcome {
         self.counts.swings += 1;
+        let t0 = self.now();
         let out = self.inner.swing(turn, max_angle_rad);
+        self.time.swing_s += self.now() - t0;
         self.moved(out)
     }
     fn rotate_by(&mut self, angle_rad: f64) -> MotionOutcome {
+        let t0 = self.now();
         let out = self.inner.rotate_by(angle_rad);
+        self.time.rotate_s += self.now() - t0;
         self.moved(out)
     }
     fn rotation_freedom(&mut self) -> RotationFreedom {
         self.counts.primitives += 1;
-        self.inner.rotation_freedom()
+        let t0 = self.now();
+        let out = self.inner.rotation_freedom();
+        self.time.probe_s += self.now() - t0;
+        out
     }
     fn trace(
         &mut self,
@@ -65,11 +82,15 @@ impl Probe for Counted<'_> {
         stop: &mut dyn FnMut(&Sensors) -> TraceControl,
     ) -> MotionOutcome {
         self.counts.traces += 1;
+        let t0 = self.now();
         let out = self.inner.trace(cmd, stop);
+        self.time.trace_s += self.now() - t0;
         self.moved(out)
     }
     fn move_free(&mut self, retract_m: f64, joint: Vec2, angle_rad: f64) -> MotionOutcome {
+        let t0 = self.now();
         let out = self.inner.move_free(retract_m, joint, angle_rad);
+        self.time.free_s += self.now() - t0;
         self.moved(out)
     }
 }

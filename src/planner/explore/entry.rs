@@ -118,21 +118,14 @@ impl Run<'_> {
         let s = self.probe.sensors();
         if !s.in_contact() {
             return (
-                PassOutcome::Grazed(Posture {
-                    joint: s.joint_pos,
-                    contact: s.joint_pos + s.probe_dir * l,
-                }),
+                PassOutcome::Grazed(Posture::new(s.joint_pos, s.joint_pos + s.probe_dir * l)),
                 reinserted,
             );
         }
-        match super::tip_point(s) {
-            Some(tip) if s.contacts.iter().all(|c| c.face == Face::Tip) => (
-                PassOutcome::Tip(Posture {
-                    joint: s.joint_pos,
-                    contact: tip,
-                }),
-                reinserted,
-            ),
+        match Posture::tip(s) {
+            Some(tip) if s.contacts.iter().all(|c| c.face == Face::Tip) => {
+                (PassOutcome::Tip(tip), reinserted)
+            }
             _ => (self.side_or_miss(), reinserted),
         }
     }
@@ -158,10 +151,7 @@ impl Run<'_> {
             .filter(|c| c.face != Face::Tip)
             .max_by(|a, b| a.s_m.total_cmp(&b.s_m))
             .map_or(PassOutcome::Miss, |c| {
-                PassOutcome::Side(Posture {
-                    joint: s.joint_pos,
-                    contact: s.point_at(c.s_m),
-                })
+                PassOutcome::Side(Posture::sensed(s, c))
             })
     }
 }

@@ -28,7 +28,7 @@ use super::known;
 use super::reason::Reason;
 use super::regions::{GRegion, InitialPass, g_region, initial_pass};
 use crate::geometry::{Segment, Vec2};
-use crate::probe::{Probe, Sensors};
+use crate::probe::Probe;
 use accept::Scale;
 use counted::Counted;
 use evidence::Evidence;
@@ -45,6 +45,9 @@ pub(super) struct Run<'a> {
     seen: Vec<(Vec2, Vec2, usize)>,
     /// The pass lines and re-approaches flown so far, and how many failed as motions.
     evidence: Evidence,
+    /// `W1` as the planner plans with it: the traced contact points on the probe's axis
+    /// (`out.w1` holds the same contacts on the probe's surface).
+    w1_axis: Vec<Vec<Vec2>>,
 }
 
 /// Explore every lid `(A0, B0)` with `probe`; `eps` is the world's smoothness scale.
@@ -68,6 +71,7 @@ pub fn explore(
         out,
         seen: Vec::new(),
         evidence: Evidence::default(),
+        w1_axis: Vec::new(),
     };
     for &(a0, b0) in lids {
         let lid = Segment::new(a0, b0);
@@ -93,12 +97,8 @@ pub fn explore(
     out.counters.primitives = c.primitives;
     out.counters.motion_failures = run.evidence.failures();
     out.postures = std::mem::take(&mut run.probe.postures);
+    out.time = run.probe.time;
     out
-}
-
-/// The tip's contact point, if the tip touches.
-fn tip_point(s: &Sensors) -> Option<Vec2> {
-    s.tip().map(|t| s.point_at(t.s_m))
 }
 
 /// Remove and return the widest area (by chord), the latest registered among equals.
@@ -188,7 +188,8 @@ impl Run<'_> {
 
     /// Split `area` at `p` (a new known point) and queue both halves.
     fn split(&mut self, area: &Area, p: Posture, stack: &mut Vec<Area>) {
-        self.out.w1.push(vec![p.contact]);
+        self.w1_axis.push(vec![p.contact]);
+        self.out.w1.push(vec![p.surface]);
         let (l, r) = area.split(p);
         self.push_area(r, stack);
         self.push_area(l, stack);
@@ -203,7 +204,7 @@ impl Run<'_> {
         }
         if known::joins(
             &area,
-            &self.out.w1,
+            &self.w1_axis,
             &self.out.w2,
             self.scale.eps,
             self.scale.same_m,

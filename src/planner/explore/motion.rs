@@ -42,10 +42,7 @@ impl Run<'_> {
         p.unwrap_or_else(|| {
             let d = (area.b - area.a).normalize();
             let up = Vec2::new(-d.y, d.x);
-            Posture {
-                joint: end + up * self.probe_m(),
-                contact: end,
-            }
+            Posture::new(end + up * self.probe_m(), end)
         })
     }
 
@@ -152,14 +149,11 @@ impl Run<'_> {
             let tip = s.joint_pos + s.probe_dir * l;
             return ((tip - d.contact).norm() < tol).then_some(Posture {
                 joint: s.joint_pos,
-                contact: d.contact,
+                ..d
             });
         }
-        let tip = super::tip_point(s)?;
+        let tip = Posture::tip(s)?;
         let only_tip = s.contacts.iter().all(|c| c.face == crate::probe::Face::Tip);
-        ((tip - d.contact).norm() < tol && only_tip).then_some(Posture {
-            joint: s.joint_pos,
-            contact: tip,
-        })
+        ((tip.contact - d.contact).norm() < tol && only_tip).then_some(tip)
     }
 }

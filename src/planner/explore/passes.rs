@@ -236,14 +236,8 @@ mod tests {
         let area = Area {
             a: v2(-0.06, -0.05),
             b: v2(0.0, -0.08),
-            posture_a: Some(Posture {
-                joint: v2(-0.06, 0.1),
-                contact: v2(-0.06, -0.05),
-            }),
-            posture_b: Some(Posture {
-                joint: v2(0.0, 0.1),
-                contact: v2(0.0, -0.08),
-            }),
+            posture_a: Some(Posture::new(v2(-0.06, 0.1), v2(-0.06, -0.05))),
+            posture_b: Some(Posture::new(v2(0.0, 0.1), v2(0.0, -0.08))),
         };
         (area, lid, PassLinesConfig::default())
     }

@@ -95,7 +95,14 @@ impl Run<'_> {
             torque_sign,
             dest,
         } = motion;
-        let mut watch = TraceWatch::new(d, v, fin, &self.cfg, self.scale.eps);
+        // P_fin with the surface point of the posture that found it (a stand-in where none did).
+        let found = self.end_posture(area, dest);
+        let watched_fin = if found.contact == fin {
+            found
+        } else {
+            Posture::new(found.joint, fin)
+        };
+        let mut watch = TraceWatch::new(d, v, watched_fin, &self.cfg, self.scale.eps);
         let max_d = self.cfg.trace.max_travel_factor * ((area.a - area.b).norm() + self.probe_m());
         self.probe.trace(
             TraceCommand {
@@ -118,7 +125,8 @@ impl Run<'_> {
         }
         self.out.trace_cases.push(Some(case));
         if traced.line.len() >= 2 {
-            self.out.w1.push(traced.line.clone());
+            self.w1_axis.push(traced.line.clone());
+            self.out.w1.push(traced.surface.clone());
         }
         self.out.cases.add(case);
         let last = traced.last;
@@ -155,7 +163,7 @@ impl Run<'_> {
                         }
                         TracingLaw::Pushing => Some(Posture {
                             joint: d.contact - t * self.probe_m(),
-                            contact: d.contact,
+                            ..d
                         }),
                     };
                     if let Some(p) = back {
