@@ -66,3 +66,62 @@ fn a_slot_met_only_at_grazing_angles_is_traced_from_its_ends() {
         r.pushing_slide_m
     );
 }
+
+/// A development world whose left wall every pass line meets within about 15°: the preload
+/// slides the tip off it, so no insertion's touch holds there.
+fn grazed_wall_world() -> pullsense::world::World {
+    pullsense::batch::random_worlds(pullsense::batch::RandomSpec {
+        count: 1,
+        family: pullsense::world::Family::Mixed,
+        seed: 20018,
+    })
+    .remove(0)
+}
+
+fn false_w3_frac(r: &pullsense::eval::RunRecord) -> f64 {
+    r.metrics.false_w3_m / r.metrics.touchable_length_m
+}
+
+#[test]
+fn a_wall_met_only_at_grazing_angles_is_felt_not_claimed_w3() {
+    use pullsense::planner::Fallback;
+    let w = grazed_wall_world();
+    let run = |config: Config| {
+        run_world(
+            &w,
+            &RunSettings {
+                backend: Backend::Physics,
+                config,
+                ..Default::default()
+            },
+        )
+        .record
+    };
+    let full = run(Config::default());
+    let felt = full.found_by.fallbacks[&Fallback::FeltGraze];
+    assert!(felt > 0, "felt-graze never fired: {:?}", full.found_by);
+    // Measured: false W3 0.5% of the touchable length, coverage 1.000.
+    assert!(
+        false_w3_frac(&full) <= 0.02,
+        "false W3 {:.3}",
+        false_w3_frac(&full)
+    );
+    assert!(
+        full.metrics.coverage >= 0.95,
+        "coverage {}",
+        full.metrics.coverage
+    );
+    // Without the rule the wall shares an area with the untouchable pocket beyond its lip and
+    // is claimed W3 with it (measured: 23% of the touchable length, coverage 0.79).
+    let mut without = Config::default();
+    without
+        .planner
+        .fallbacks
+        .retain(|&f| f != Fallback::FeltGraze);
+    let bare = run(without);
+    assert!(
+        false_w3_frac(&bare) > 0.05,
+        "false W3 {:.3}",
+        false_w3_frac(&bare)
+    );
+}

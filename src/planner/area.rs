@@ -12,18 +12,18 @@ pub struct Posture {
     /// zero-thickness probe in the surface offset by the probe's radius).
     pub contact: Vec2,
     /// The same contact on the probe's surface (axis point plus the sensed lateral offset),
-    /// metres: what `W1` records. Equal to `contact` where no contact was sensed.
-    pub surface: Vec2,
+    /// metres: what `W1` records. `None` where no contact was sensed (a stand-in, a felt touch).
+    pub surface: Option<Vec2>,
 }
 
 impl Posture {
-    /// A posture whose contact was not sensed as such (a stand-in, a grazing touch): its surface
-    /// point is its axis point.
+    /// A posture whose contact was not sensed as such (a stand-in, a grazing touch): no surface
+    /// point.
     pub fn new(joint: Vec2, contact: Vec2) -> Posture {
         Posture {
             joint,
             contact,
-            surface: contact,
+            surface: None,
         }
     }
 
@@ -32,7 +32,7 @@ impl Posture {
         Posture {
             joint: s.joint_pos,
             contact: s.point_at(c.s_m),
-            surface: s.contact_point(c),
+            surface: Some(s.contact_point(c)),
         }
     }
 

@@ -63,6 +63,10 @@ impl PassFamily {
 pub enum Fallback {
     /// Inside a pass: insert again when the first touch did not hold (the tip slipped off).
     Reinsert,
+    /// Inside a pass: a touch that slid off even after the reinserts is a tip contact when the
+    /// rotation-freedom probe finds one side blocked (the tip rests against a face it met at a
+    /// grazing angle, without the preload holding it there).
+    FeltGraze,
     /// A lid's own area with no tip contact: start from a touch that did not hold.
     GrazedTouch,
     /// No tip reached the area but the probe's side touched its contour: split it there.
@@ -75,8 +79,9 @@ pub enum Fallback {
 
 impl Fallback {
     /// Every fallback, in the default order.
-    pub const ALL: [Fallback; 5] = [
+    pub const ALL: [Fallback; 6] = [
         Fallback::Reinsert,
+        Fallback::FeltGraze,
         Fallback::GrazedTouch,
         Fallback::SideSplit,
         Fallback::EndTraces,
@@ -87,6 +92,7 @@ impl Fallback {
     pub fn name(self) -> &'static str {
         match self {
             Fallback::Reinsert => "reinsert",
+            Fallback::FeltGraze => "felt-graze",
             Fallback::GrazedTouch => "grazed-touch",
             Fallback::SideSplit => "side-split",
             Fallback::EndTraces => "end-traces",

@@ -62,8 +62,8 @@ impl Traced {
 #[derive(Debug, Clone)]
 pub(super) struct TraceWatch {
     fin: Vec2,
-    /// `P_fin` on the probe's surface, as the posture that found it sensed it.
-    fin_surface: Vec2,
+    /// `P_fin` on the probe's surface, as the posture that found it sensed it (if it did).
+    fin_surface: Option<Vec2>,
     v: Vec2,
     reach_m: f64,
     jump_m: f64,
@@ -93,7 +93,7 @@ impl TraceWatch {
             surface_now: None,
             traced: Traced {
                 line: vec![start.contact],
-                surface: vec![start.surface],
+                surface: start.surface.into_iter().collect(),
                 last: start,
                 stop: TraceStop::Ended,
             },
@@ -119,7 +119,7 @@ impl TraceWatch {
             return stop(self, TraceStop::Pushing);
         }
         let side = s.contacts.iter().find(|c| c.face != Face::Tip);
-        let surface_now = self.surface_now.unwrap_or_default();
+        let surface_now = self.surface_now;
         let posture = |contact| Posture {
             joint: s.joint_pos,
             contact,
@@ -128,6 +128,10 @@ impl TraceWatch {
         match (tip, side) {
             (Some(tip), None) if (tip - self.traced.last.contact).norm() <= self.jump_m => {
                 self.missing = 0;
+                if self.traced.surface.is_empty() {
+                    // An unsensed start (a felt touch): the line on the surface starts here.
+                    self.traced.surface.extend(self.surface_now);
+                }
                 if (tip - *self.traced.line.last().unwrap()).norm() > self.spacing_m {
                     self.traced.line.push(tip);
                     self.traced.surface.extend(self.surface_now);
@@ -153,7 +157,7 @@ impl TraceWatch {
     pub fn finish(mut self) -> Traced {
         if self.traced.stop == TraceStop::Reached {
             self.traced.line.push(self.fin);
-            self.traced.surface.push(self.fin_surface);
+            self.traced.surface.extend(self.fin_surface);
         }
         self.traced
     }

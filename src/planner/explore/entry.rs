@@ -32,9 +32,9 @@ pub(super) enum PassOutcome {
 /// What the entry search found.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub(super) struct EntryResult {
-    /// The first accepted tip contact, the family of its line, and whether a re-insertion
-    /// found it.
-    pub first: Option<(Posture, PassFamily, bool)>,
+    /// The first accepted tip contact, the family of its line, and the fallback inside the
+    /// pass that found it (`reinsert` or `felt-graze`), if one did.
+    pub first: Option<(Posture, PassFamily, Option<Fallback>)>,
     /// The first accepted touch that did not hold.
     pub grazed: Option<Posture>,
     /// The first accepted side contact.
@@ -48,10 +48,10 @@ impl Run<'_> {
         let area = ctx.area;
         let mut found = EntryResult::default();
         for line in candidate_lines(&self.cfg.passes, ctx) {
-            let (outcome, reinserted) = self.pass(ctx.lid, &line);
+            let (outcome, rescued) = self.pass(ctx.lid, &line);
             match outcome {
                 PassOutcome::Tip(p) if self.scale.accepts(area, &line, p.contact) => {
-                    found.first = Some((p, line.family, reinserted));
+                    found.first = Some((p, line.family, rescued));
                     break;
                 }
                 PassOutcome::Tip(_) | PassOutcome::Miss | PassOutcome::MotionFailed(_) => {}
@@ -74,20 +74,21 @@ impl Run<'_> {
     }
 
     /// One pass: move above the lid on the line and insert (again, if the touch did not last
-    /// and `reinsert` is on). Also whether a re-insertion was made.
-    fn pass(&mut self, lid: Segment, line: &PassLine) -> (PassOutcome, bool) {
+    /// and `reinsert` is on; then feel for the face, if `felt-graze` is on). Also which of
+    /// those fallbacks made the outcome, if one did.
+    fn pass(&mut self, lid: Segment, line: &PassLine) -> (PassOutcome, Option<Fallback>) {
         let l = self.probe_m();
         let dir = line.direction();
         let dive = -dir.dot(&lid_up(lid));
         let reach = self.cfg.motion.insert_reach_probes * l;
         if dive < self.cfg.lines.min_dive {
             // A line that barely crosses the lid would lay the probe along the shoulders.
-            return (self.side_or_miss(), false);
+            return (self.side_or_miss(), None);
         }
         // Start with the tip `approach_clearance_m` above the lid's line.
         let joint = line.on_lid - dir * (l + self.cfg.approach_clearance_m / dive);
         if let Err(end) = self.go_to(lid, joint, angle_of(dir)) {
-            return (self.failed_or_side(end), false);
+            return (self.failed_or_side(end), None);
         }
         let mut ins = self.probe.insert(reach);
         let reinserts = if self.cfg.uses(Fallback::Reinsert) {
@@ -112,21 +113,29 @@ impl Run<'_> {
                     self.side_or_miss()
                 }
             };
-            return (outcome, reinserted);
+            return (outcome, reinserted.then_some(Fallback::Reinsert));
         }
         self.evidence.record(None);
-        let s = self.probe.sensors();
-        if !s.in_contact() {
-            return (
-                PassOutcome::Grazed(Posture::new(s.joint_pos, s.joint_pos + s.probe_dir * l)),
-                reinserted,
-            );
+        let rescued = reinserted.then_some(Fallback::Reinsert);
+        if !self.probe.sensors().in_contact() {
+            let s = self.probe.sensors().clone();
+            let at_tip = Posture::new(s.joint_pos, s.joint_pos + s.probe_dir * l);
+            if self.cfg.uses(Fallback::FeltGraze) {
+                // The tip met a face at a grazing angle and the preload slid it off: it rests
+                // against the face if a small torque turns the probe one way but not the other.
+                let free = self.probe.rotation_freedom();
+                if free.ccw_free != free.cw_free {
+                    return (PassOutcome::Tip(at_tip), Some(Fallback::FeltGraze));
+                }
+            }
+            return (PassOutcome::Grazed(at_tip), rescued);
         }
+        let s = self.probe.sensors();
         match Posture::tip(s) {
             Some(tip) if s.contacts.iter().all(|c| c.face == Face::Tip) => {
-                (PassOutcome::Tip(tip), reinserted)
+                (PassOutcome::Tip(tip), rescued)
             }
-            _ => (self.side_or_miss(), reinserted),
+            _ => (self.side_or_miss(), rescued),
         }
     }
 

@@ -22,7 +22,7 @@ pub mod passes;
 mod trace;
 
 use super::area::{Area, Posture};
-use super::config::{AreaOrder, Fallback, PlannerConfig};
+use super::config::{AreaOrder, PlannerConfig};
 use super::exploration::{Exploration, FoundBy};
 use super::known;
 use super::reason::Reason;
@@ -189,7 +189,7 @@ impl Run<'_> {
     /// Split `area` at `p` (a new known point) and queue both halves.
     fn split(&mut self, area: &Area, p: Posture, stack: &mut Vec<Area>) {
         self.w1_axis.push(vec![p.contact]);
-        self.out.w1.push(vec![p.surface]);
+        self.out.w1.push(vec![p.surface.unwrap_or(p.contact)]);
         let (l, r) = area.split(p);
         self.push_area(r, stack);
         self.push_area(l, stack);
@@ -230,10 +230,10 @@ impl Run<'_> {
         let before = self.evidence;
         let found = self.enter(&ctx);
         let first = match found.first {
-            Some((p, family, reinserted)) => {
+            Some((p, family, rescued)) => {
                 self.out.found_by.pass(family);
-                if reinserted {
-                    self.out.found_by.fallback(Fallback::Reinsert);
+                if let Some(f) = rescued {
+                    self.out.found_by.fallback(f);
                 }
                 p
             }

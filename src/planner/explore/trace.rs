@@ -126,7 +126,9 @@ impl Run<'_> {
         self.out.trace_cases.push(Some(case));
         if traced.line.len() >= 2 {
             self.w1_axis.push(traced.line.clone());
-            self.out.w1.push(traced.surface.clone());
+            if !traced.surface.is_empty() {
+                self.out.w1.push(traced.surface.clone());
+            }
         }
         self.out.cases.add(case);
         let last = traced.last;
