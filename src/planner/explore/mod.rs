@@ -189,7 +189,10 @@ impl Run<'_> {
     /// Split `area` at `p` (a new known point) and queue both halves.
     fn split(&mut self, area: &Area, p: Posture, stack: &mut Vec<Area>) {
         self.w1_axis.push(vec![p.contact]);
-        self.out.w1.push(vec![p.surface.unwrap_or(p.contact)]);
+        // W1 holds sensed surface points only: a felt touch's split point stays the planner's.
+        if let Some(on_surface) = p.surface {
+            self.out.w1.push(vec![on_surface]);
+        }
         let (l, r) = area.split(p);
         self.push_area(r, stack);
         self.push_area(l, stack);
