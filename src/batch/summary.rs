@@ -3,8 +3,7 @@
 
 use super::{percentile, wilson_interval};
 use crate::config::SuccessCriteria;
-use crate::eval::{Reason, RunRecord, RunStatus};
-use crate::planner::PrimitiveTime;
+use crate::eval::{PrimitiveTime, Reason, RunRecord, RunStatus};
 use serde::Serialize;
 use std::fmt;
 

@@ -5,7 +5,7 @@ mod metrics;
 mod record;
 mod run;
 
-pub use crate::planner::Reason;
+pub use crate::planner::{PrimitiveTime, Reason};
 pub use metrics::{Metrics, score};
 pub use record::{RunRecord, RunStatus};
 pub use run::{Backend, RunOutput, RunSettings, Strategy, run_world, run_world_recorded};
