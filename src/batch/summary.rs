@@ -308,8 +308,8 @@ mod tests {
     use crate::eval::{Backend, RunSettings, run_world};
     use crate::world::Family;
 
-    #[test]
-    fn the_jam_angle_weighs_every_jam_and_reads_none_without_one() {
+    /// One small world (pits, seed 3) and ideal-backend settings.
+    fn pits_3_ideal() -> (crate::world::World, RunSettings) {
         let world = random_worlds(RandomSpec {
             count: 1,
             family: Family::Pits,
@@ -320,6 +320,12 @@ mod tests {
             backend: Backend::Ideal,
             ..RunSettings::default()
         };
+        (world, settings)
+    }
+
+    #[test]
+    fn the_jam_angle_weighs_every_jam_and_reads_none_without_one() {
+        let (world, settings) = pits_3_ideal();
         let quiet = run_world(&world, &settings).record;
         assert_eq!(jam_phi_mean_deg(std::slice::from_ref(&quiet)), None);
         let (mut one, mut three) = (quiet.clone(), quiet.clone());
@@ -338,16 +344,7 @@ mod tests {
 
     #[test]
     fn the_time_split_accounts_for_the_run_and_reads_none_without_time() {
-        let world = random_worlds(RandomSpec {
-            count: 1,
-            family: Family::Pits,
-            seed: 3,
-        })
-        .remove(0);
-        let settings = RunSettings {
-            backend: Backend::Ideal,
-            ..RunSettings::default()
-        };
+        let (world, settings) = pits_3_ideal();
         let r = run_world(&world, &settings).record;
         let t = r.time_by_primitive;
         assert!(t.swing_s > 0.0 && t.trace_s > 0.0, "{t:?}");
@@ -367,16 +364,7 @@ mod tests {
 
     #[test]
     fn non_complete_runs_are_grouped_by_reason() {
-        let world = random_worlds(RandomSpec {
-            count: 1,
-            family: Family::Pits,
-            seed: 3,
-        })
-        .remove(0);
-        let mut settings = RunSettings {
-            backend: Backend::Ideal,
-            ..RunSettings::default()
-        };
+        let (world, mut settings) = pits_3_ideal();
         let done = run_world(&world, &settings).record;
         assert_eq!((done.status, done.reason), (RunStatus::Complete, None));
         settings.config.planner.max_primitives = 10;

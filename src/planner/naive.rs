@@ -81,10 +81,6 @@ impl Lid<'_> {
         self.out.postures.push((s.joint_pos, tip));
     }
 
-    fn tip_point(s: &Sensors) -> Option<Vec2> {
-        s.tip_point()
-    }
-
     /// Insert straight down a quarter of the lid from `A0` and trace towards `end`; whether the
     /// tip got there.
     fn side(&mut self, end: Vec2) -> bool {
@@ -117,7 +113,7 @@ impl Lid<'_> {
         self.out.counters.insertions += 1;
         self.note();
         let s = self.probe.sensors().clone();
-        let Some(start) = Self::tip_point(&s).filter(|_| ins.end == MotionEnd::Contact) else {
+        let Some(start) = s.tip_point().filter(|_| ins.end == MotionEnd::Contact) else {
             return false;
         };
         let eps = self.eps;
@@ -152,7 +148,7 @@ impl Lid<'_> {
                     torque_sign,
                     max_distance_m: seg,
                 },
-                &mut |s: &Sensors| match Self::tip_point(s) {
+                &mut |s: &Sensors| match s.tip_point() {
                     Some(tip) => {
                         missing = 0;
                         let last = *line.last().unwrap();
@@ -186,14 +182,17 @@ impl Lid<'_> {
             if reached || !matches!(out.end, MotionEnd::Stopped | MotionEnd::Limit) {
                 break;
             }
-            let tip = match Self::tip_point(self.probe.sensors()) {
+            let tip = match self.probe.sensors().tip_point() {
                 Some(t) => Some(t),
                 None => {
                     // Contact lost: come down along the probe until the tip touches again.
                     let ins = self.probe.insert(l);
                     self.out.counters.insertions += 1;
                     self.note();
-                    Self::tip_point(self.probe.sensors()).filter(|_| ins.end == MotionEnd::Contact)
+                    self.probe
+                        .sensors()
+                        .tip_point()
+                        .filter(|_| ins.end == MotionEnd::Contact)
                 }
             };
             let Some(tip) = tip else {

@@ -23,7 +23,7 @@ pub struct PrimitiveTime {
 impl PrimitiveTime {
     /// The sum over the kinds, seconds.
     pub fn total_s(&self) -> f64 {
-        self.insert_s + self.swing_s + self.rotate_s + self.probe_s + self.trace_s + self.free_s
+        self.parts().iter().map(|(_, s)| s).sum()
     }
 
     /// `(name, seconds)` for each kind, in a fixed order.

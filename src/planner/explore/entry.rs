@@ -117,8 +117,8 @@ impl Run<'_> {
         }
         self.evidence.record(None);
         let rescued = reinserted.then_some(Fallback::Reinsert);
-        if !self.probe.sensors().in_contact() {
-            let s = self.probe.sensors().clone();
+        let s = self.probe.sensors();
+        if !s.in_contact() {
             let at_tip = Posture::new(s.joint_pos, s.joint_pos + s.probe_dir * l);
             if self.cfg.uses(Fallback::FeltGraze) {
                 // The tip met a face at a grazing angle and the preload slid it off: it rests
@@ -130,7 +130,6 @@ impl Run<'_> {
             }
             return (PassOutcome::Grazed(at_tip), rescued);
         }
-        let s = self.probe.sensors();
         match Posture::tip(s) {
             Some(tip) if s.contacts.iter().all(|c| c.face == Face::Tip) => {
                 (PassOutcome::Tip(tip), rescued)

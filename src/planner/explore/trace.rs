@@ -96,11 +96,11 @@ impl Run<'_> {
             dest,
         } = motion;
         // P_fin with the surface point of the posture that found it (a stand-in where none did).
-        let found = self.end_posture(area, dest);
-        let watched_fin = if found.contact == fin {
-            found
+        let fin_posture = self.end_posture(area, dest);
+        let watched_fin = if fin_posture.contact == fin {
+            fin_posture
         } else {
-            Posture::new(found.joint, fin)
+            Posture::new(fin_posture.joint, fin)
         };
         let mut watch = TraceWatch::new(d, v, watched_fin, &self.cfg, self.scale.eps);
         let max_d = self.cfg.trace.max_travel_factor * ((area.a - area.b).norm() + self.probe_m());
@@ -113,7 +113,6 @@ impl Run<'_> {
             &mut |s: &Sensors| watch.sample(s),
         );
         let traced = watch.finish();
-        let fin_posture = self.end_posture(area, dest);
         let case = classify(traced.stop, area, &self.scale);
         if leg == Leg::FromEnd
             && case != Case::Reached
