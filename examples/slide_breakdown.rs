@@ -9,7 +9,8 @@ use pullsense::config::Config;
 use pullsense::geometry::Vec2;
 use pullsense::planner::explore;
 use pullsense::probe::{
-    ArmGeometry, MotionOutcome, Probe, RotationFreedom, Sensors, TraceCommand, TraceControl, Turn,
+    ArmGeometry, Insertion, MotionOutcome, Probe, RotationFreedom, Sensors, TraceCommand,
+    TraceControl, Turn,
 };
 use pullsense::sim::Rig;
 use pullsense::world::{Family, World, generate};
@@ -93,7 +94,7 @@ impl Probe for Charged {
     fn sensors(&self) -> &Sensors {
         self.rig.sensors()
     }
-    fn insert(&mut self, d: f64) -> MotionOutcome {
+    fn insert(&mut self, d: Insertion) -> MotionOutcome {
         self.charge("insert", |r| r.insert(d))
     }
     fn swing(&mut self, t: Turn, a: f64) -> MotionOutcome {

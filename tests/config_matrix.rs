@@ -121,6 +121,9 @@ fn values_outside_the_envelope_are_refused_naming_the_field() {
         ("[rig]\nmu_s = 3.5", "rig.mu_s"),
         ("[rig]\ninsert_speed_mps = 0.005", "rig.insert_speed_mps"),
         ("[rig]\ntrace_speed_mps = 1.0", "rig.trace_speed_mps"),
+        ("[rig]\napproach_speed_mps = 0.5", "rig.approach_speed_mps"),
+        ("[rig]\napproach_speed_mps = 0.02", "rig.approach_speed_mps"),
+        ("[planner.motion]\nslow_zone_m = 0.0", "motion.slow_zone_m"),
     ] {
         let e = Config::from_toml_str(text, "c.toml")
             .unwrap_err()

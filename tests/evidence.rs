@@ -9,8 +9,8 @@ use pullsense::geometry::Vec2;
 use pullsense::ideal::IdealProbe;
 use pullsense::planner::{Exploration, PlannerConfig, Reason, Status, explore};
 use pullsense::probe::{
-    ArmGeometry, MotionEnd, MotionOutcome, Probe, RotationFreedom, Sensors, TraceCommand,
-    TraceControl, Turn,
+    ArmGeometry, Insertion, MotionEnd, MotionOutcome, Probe, RotationFreedom, Sensors,
+    TraceCommand, TraceControl, Turn,
 };
 use pullsense::sim::RigConfig;
 
@@ -55,10 +55,10 @@ impl Probe for Failing {
     fn sensors(&self) -> &Sensors {
         self.inner.sensors()
     }
-    fn insert(&mut self, max_distance_m: f64) -> MotionOutcome {
+    fn insert(&mut self, cmd: Insertion) -> MotionOutcome {
         match self.fault.inserts {
             Some(end) => self.stay(end),
-            None => self.inner.insert(max_distance_m),
+            None => self.inner.insert(cmd),
         }
     }
     fn swing(&mut self, turn: Turn, max_angle_rad: f64) -> MotionOutcome {

@@ -4,7 +4,7 @@ mod common;
 
 use pullsense::geometry::v2;
 use pullsense::ideal::IdealProbe;
-use pullsense::probe::{MotionEnd, Probe, TraceCommand, TraceControl, Turn};
+use pullsense::probe::{Insertion, MotionEnd, Probe, TraceCommand, TraceControl, Turn};
 use pullsense::sim::{Rig, RigConfig};
 use std::f64::consts::FRAC_PI_2;
 
@@ -19,7 +19,7 @@ fn insert_lands_exactly_on_the_surface() {
     let (_, mut p) = ideal("v-groove");
     let l = p.arm().probe_m;
     p.reset(v2(0.0, l + 0.02), -FRAC_PI_2).unwrap();
-    let out = p.insert(1.0);
+    let out = p.insert(Insertion::slow(1.0));
     assert_eq!(out.end, MotionEnd::Contact);
     let tip = out.sensors.tip().expect("tip contact");
     let point = out.sensors.point_at(tip.s_m);
@@ -31,11 +31,11 @@ fn rotation_freedom_is_exact() {
     let (_, mut p) = ideal("v-groove");
     let l = p.arm().probe_m;
     p.reset(v2(0.0, l + 0.02), -FRAC_PI_2).unwrap();
-    p.insert(1.0);
+    p.insert(Insertion::slow(1.0));
     let f = p.rotation_freedom();
     assert!(!f.ccw_free && !f.cw_free, "{f:?}");
     p.reset(v2(-0.05, l + 0.02), -FRAC_PI_2).unwrap();
-    p.insert(1.0);
+    p.insert(Insertion::slow(1.0));
     let f = p.rotation_freedom();
     assert!(f.ccw_free && !f.cw_free, "{f:?}");
 }
@@ -45,7 +45,7 @@ fn swing_stops_at_the_first_contact_and_keeps_the_joint() {
     let (_, mut p) = ideal("stepped-pit");
     let l = p.arm().probe_m;
     p.reset(v2(0.0, l + 0.02), -FRAC_PI_2).unwrap();
-    p.insert(1.0);
+    p.insert(Insertion::slow(1.0));
     let j = p.sensors().joint_pos;
     let out = p.swing(Turn::Ccw, 1.5);
     assert_eq!(out.end, MotionEnd::Contact);
@@ -61,7 +61,7 @@ fn trace_keeps_the_tip_on_the_surface() {
     let (w, mut p) = ideal("round-bowl");
     let l = p.arm().probe_m;
     p.reset(v2(0.0, l), -FRAC_PI_2 - 0.3).unwrap();
-    p.insert(1.0);
+    p.insert(Insertion::slow(1.0));
     assert!(p.sensors().tip().is_some());
     let t = p.sensors().probe_dir;
     let dir = v2(-t.x.signum(), 0.0);
@@ -109,8 +109,8 @@ fn ideal_and_physics_insertions_agree() {
         let start = v2(0.03, l + 0.02);
         rig.reset(start, -FRAC_PI_2 - 0.2).unwrap();
         ide.reset(start, -FRAC_PI_2 - 0.2).unwrap();
-        let a = rig.insert(1.0);
-        let b = ide.insert(1.0);
+        let a = rig.insert(Insertion::slow(1.0));
+        let b = ide.insert(Insertion::slow(1.0));
         assert_eq!(
             (a.end, b.end),
             (MotionEnd::Contact, MotionEnd::Contact),
@@ -132,8 +132,8 @@ fn insert_from_a_resting_contact_does_not_pass_through() {
     let (_, mut p) = ideal("v-groove");
     let l = p.arm().probe_m;
     p.reset(v2(0.0, l + 0.02), -FRAC_PI_2).unwrap();
-    p.insert(1.0);
-    let again = p.insert(1.0);
+    p.insert(Insertion::slow(1.0));
+    let again = p.insert(Insertion::slow(1.0));
     assert_eq!(again.end, MotionEnd::Contact);
     assert_eq!(again.travelled, 0.0);
     let tip = again.sensors.point_at(again.sensors.tip().unwrap().s_m);

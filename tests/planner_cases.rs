@@ -8,8 +8,8 @@ use pullsense::geometry::Vec2;
 use pullsense::ideal::IdealProbe;
 use pullsense::planner::{Exploration, PlannerConfig, Status, explore};
 use pullsense::probe::{
-    ArmGeometry, MotionEnd, MotionOutcome, Probe, RotationFreedom, Sensors, TraceCommand,
-    TraceControl, Turn,
+    ArmGeometry, Insertion, MotionEnd, MotionOutcome, Probe, RotationFreedom, Sensors,
+    TraceCommand, TraceControl, Turn,
 };
 use pullsense::sim::RigConfig;
 
@@ -36,8 +36,8 @@ impl Probe for Faulty {
     fn sensors(&self) -> &Sensors {
         self.inner.sensors()
     }
-    fn insert(&mut self, max_distance_m: f64) -> MotionOutcome {
-        self.inner.insert(max_distance_m)
+    fn insert(&mut self, cmd: Insertion) -> MotionOutcome {
+        self.inner.insert(cmd)
     }
     fn swing(&mut self, turn: Turn, max_angle_rad: f64) -> MotionOutcome {
         self.inner.swing(turn, max_angle_rad)

@@ -163,3 +163,44 @@ fn the_tracing_cases_and_the_escape_occur_across_the_hand_made_and_some_random_w
         "{total:?}"
     );
 }
+
+#[test]
+fn the_fast_approach_saves_insertion_time_and_changes_no_decision() {
+    // On exact geometry a touch is the same at any speed, so flying the known-clear stretches
+    // fast must leave every sensed point and decision as it was, and only cost less time.
+    let mut slow = Config::default();
+    slow.rig.approach_speed_mps = slow.rig.insert_speed_mps;
+    let mut saved = 0;
+    for name in ["fig17-pit", "stepped-pit", "undercut-pocket"] {
+        let w = common::hand_made(name);
+        let run = |config: Config| {
+            run_world(
+                &w,
+                &RunSettings {
+                    backend: Backend::Ideal,
+                    config,
+                    ..Default::default()
+                },
+            )
+        };
+        let (fast, slow) = (run(Config::default()), run(slow.clone()));
+        let (f, s) = (&fast.record, &slow.record);
+        let (ef, es) = (fast.exploration.unwrap(), slow.exploration.unwrap());
+        assert_eq!(ef.w1, es.w1, "{name}");
+        assert_eq!(ef.registered, es.registered, "{name}");
+        assert_eq!(
+            (f.insertions, f.primitives),
+            (s.insertions, s.primitives),
+            "{name}"
+        );
+        let (tf, ts) = (f.time_by_primitive.insert_s, s.time_by_primitive.insert_s);
+        assert!(tf <= ts + 1e-9, "{name}: {tf} s against {ts} s");
+        if tf < 0.9 * ts {
+            saved += 1;
+        }
+    }
+    assert!(
+        saved >= 2,
+        "the fast approach saved 10% of insertion time in {saved} of 3 worlds"
+    );
+}

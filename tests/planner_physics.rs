@@ -5,6 +5,7 @@ mod common;
 
 use pullsense::config::Config;
 use pullsense::eval::{Backend, RunSettings, run_world};
+use pullsense::planner::Fallback;
 
 fn physics(name: &str) -> pullsense::eval::RunOutput {
     run_world(
@@ -47,14 +48,17 @@ fn a_probe_standing_normal_to_a_tread_is_tilted_and_the_steps_are_traced() {
 }
 
 #[test]
-fn a_slot_met_only_at_grazing_angles_is_traced_from_its_ends() {
+fn a_slot_met_only_at_grazing_angles_is_traced_through_the_graze_rules() {
     let out = physics("slanted-slot");
     let r = &out.record;
-    let c = out.exploration.expect("explored").counters;
+    let e = out.exploration.expect("explored");
     // No insertion holds on the slot's walls (every line into the slot meets them at a grazing
-    // angle); the traces from the ends of the areas left there are what reach them.
-    assert!(c.end_traces > 0, "{c:?}");
-    assert_eq!(r.status, pullsense::eval::RunStatus::Complete, "{c:?}");
+    // angle): the touches felt there (`felt-graze`) and the traces from the ends of the areas
+    // left there (`end-traces`) are what reach them. Measured: felt-graze 72, end-traces 0-1.
+    let graze = |f: Fallback| e.found_by.fallbacks.get(&f).copied().unwrap_or(0);
+    let rescued = graze(Fallback::FeltGraze) + graze(Fallback::EndTraces);
+    assert!(rescued >= 10, "{:?}", e.found_by);
+    assert_eq!(r.status, pullsense::eval::RunStatus::Complete, "{:?}", e.counters);
     assert!(
         r.metrics.coverage >= 0.95,
         "coverage {}",

@@ -4,7 +4,7 @@
 mod common;
 
 use pullsense::geometry::{point_in_polygon, v2};
-use pullsense::probe::{MotionEnd, Probe, TraceCommand, TraceControl, Turn};
+use pullsense::probe::{Insertion, MotionEnd, Probe, TraceCommand, TraceControl, Turn};
 use pullsense::sim::{Rig, RigConfig};
 use rand::{RngExt, SeedableRng};
 use std::f64::consts::FRAC_PI_2;
@@ -22,7 +22,7 @@ fn insert_stops_at_the_first_touch_of_the_tip() {
     let above = rig.arm().probe_m + 0.02;
     rig.reset((a + b) * 0.5 + v2(0.0, above), -FRAC_PI_2)
         .unwrap();
-    let out = rig.insert(0.5);
+    let out = rig.insert(Insertion::slow(0.5));
     assert_eq!(out.end, MotionEnd::Contact);
     let tip = out.sensors.tip().expect("tip contact");
     assert!(tip.normal_force_n > 0.0);
@@ -32,6 +32,49 @@ fn insert_stops_at_the_first_touch_of_the_tip() {
         "tip at {:?}",
         rig.tip_point()
     );
+}
+
+/// A v-groove insertion from 2 cm above the lid, down the middle: `(tip y, sim time, outcome)`.
+fn groove_insertion(cmd: Insertion) -> (f64, f64, MotionEnd) {
+    let (w, mut rig) = rig_over("v-groove");
+    let (a, b) = w.lid_points(w.lids()[0]);
+    let above = rig.arm().probe_m + 0.02;
+    rig.reset((a + b) * 0.5 + v2(0.0, above), -FRAC_PI_2)
+        .unwrap();
+    let t0 = rig.sensors().time_s;
+    let out = rig.insert(cmd);
+    (rig.tip_point().y, rig.sensors().time_s - t0, out.end)
+}
+
+#[test]
+fn a_fast_stretch_lands_where_a_slow_insertion_does_in_less_time() {
+    // The groove's bottom is 0.10 below the tip's start.
+    let (y_slow, t_slow, end_slow) = groove_insertion(Insertion::slow(0.5));
+    let (y_fast, t_fast, end_fast) = groove_insertion(Insertion::approach(0.0, 0.08, 0.5));
+    assert_eq!(
+        (end_slow, end_fast),
+        (MotionEnd::Contact, MotionEnd::Contact)
+    );
+    assert!(
+        (y_fast - y_slow).abs() < 2e-4,
+        "tip at {y_fast} against {y_slow}"
+    );
+    assert!(t_fast < 0.6 * t_slow, "{t_fast} s against {t_slow} s");
+}
+
+#[test]
+fn a_fast_stretch_that_runs_into_the_surface_backs_off_and_touches_slowly() {
+    // The stretch claims 0.2 m clear, past the bottom: the fast approach touches, backs off and
+    // comes in again at the insertion speed, landing where the slow insertion lands.
+    let (y_slow, _, _) = groove_insertion(Insertion::slow(0.5));
+    let (y_hit, t_hit, end) = groove_insertion(Insertion::approach(0.0, 0.2, 0.5));
+    assert_eq!(end, MotionEnd::Contact);
+    assert!(
+        (y_hit - y_slow).abs() < 2e-4,
+        "tip at {y_hit} against {y_slow}"
+    );
+    // The slow return over the back-off takes its time: at least 5 mm at 0.05 m/s.
+    assert!(t_hit > 0.1, "{t_hit} s");
 }
 
 #[test]
@@ -56,7 +99,7 @@ fn a_hundred_random_insertions_never_pass_through_a_surface() {
         if rig.reset(p, angle).is_err() {
             continue; // out of reach, or the posture would start inside the solid
         }
-        let out = rig.insert(3.0 * l);
+        let out = rig.insert(Insertion::slow(3.0 * l));
         let tip = rig.tip_point();
         let axis_mid = rig.sensors().joint_pos + rig.sensors().probe_dir * (0.5 * l);
         assert!(
@@ -109,13 +152,13 @@ fn rotation_freedom_tells_a_concave_point_from_a_slope() {
     let above = rig.arm().probe_m + 0.02;
     rig.reset((a + b) * 0.5 + v2(0.0, above), -FRAC_PI_2)
         .unwrap();
-    rig.insert(0.5);
+    rig.insert(Insertion::slow(0.5));
     let f = rig.rotation_freedom();
     assert!(!f.ccw_free && !f.cw_free, "at the V's bottom: {f:?}");
     // On the left slope, pointing straight down: turning the tip left (clockwise) digs into the
     // slope; turning it right (counter-clockwise) lifts it off.
     rig.reset(v2(-0.05, above), -FRAC_PI_2).unwrap();
-    rig.insert(0.5);
+    rig.insert(Insertion::slow(0.5));
     let f = rig.rotation_freedom();
     assert!(f.ccw_free && !f.cw_free, "on the left slope: {f:?}");
 }
@@ -125,7 +168,7 @@ fn swing_turns_about_a_fixed_joint_until_contact() {
     let (_, mut rig) = rig_over("stepped-pit");
     let above = rig.arm().probe_m + 0.02;
     rig.reset(v2(0.0, above), -FRAC_PI_2).unwrap();
-    rig.insert(0.5);
+    rig.insert(Insertion::slow(0.5));
     let p = rig.sensors().joint_pos;
     let out = rig.swing(Turn::Ccw, 1.2);
     assert!(
@@ -147,7 +190,7 @@ fn trace_pulls_along_a_floor_and_obeys_the_stop_predicate() {
     let (_, mut rig) = rig_over("shallow-dish");
     let above = rig.arm().probe_m;
     rig.reset(v2(0.0, above), -FRAC_PI_2 + 0.5).unwrap();
-    let ins = rig.insert(0.3);
+    let ins = rig.insert(Insertion::slow(0.3));
     assert!(rig.sensors().tip().is_some(), "{ins:?}");
     let t = rig.sensors().probe_dir;
     // Pull: move the joint away from the tip, torque pressing the tip down (clockwise here).
@@ -181,7 +224,7 @@ fn move_free_reaches_its_goal_without_touching() {
     let (_, mut rig) = rig_over("round-bowl");
     let above = rig.arm().probe_m + 0.02;
     rig.reset(v2(0.0, above), -FRAC_PI_2).unwrap();
-    rig.insert(0.3);
+    rig.insert(Insertion::slow(0.3));
     let goal = v2(0.1, above + 0.05);
     let out = rig.move_free(0.03, goal, -FRAC_PI_2 - 0.3);
     assert_eq!(out.end, MotionEnd::Limit, "{:?}", out.end);
@@ -193,7 +236,7 @@ fn scripted_log() -> Vec<String> {
     let above = rig.arm().probe_m + 0.02;
     rig.reset(v2(0.0, above), -FRAC_PI_2).unwrap();
     let mut log = Vec::new();
-    log.push(serde_json::to_string(&rig.insert(0.4).sensors).unwrap());
+    log.push(serde_json::to_string(&rig.insert(Insertion::slow(0.4)).sensors).unwrap());
     log.push(serde_json::to_string(&rig.swing(Turn::Cw, 0.6).sensors).unwrap());
     let f = rig.rotation_freedom();
     log.push(format!("{f:?}"));
@@ -253,7 +296,7 @@ fn sensor_noise_and_taxels_are_seeded_and_off_by_default() {
         let mut rig = Rig::new(&w, cfg).unwrap();
         let l = rig.arm().probe_m;
         rig.reset(v2(0.0, l + 0.02), -FRAC_PI_2).unwrap();
-        rig.insert(0.5).sensors
+        rig.insert(Insertion::slow(0.5)).sensors
     };
     let clean = run(&RigConfig::default());
     let noisy_cfg = RigConfig {

@@ -2,7 +2,7 @@
 //! Shared by `benches/step.rs` and `examples/step_profile.rs`.
 
 use pullsense::geometry::v2;
-use pullsense::probe::Probe;
+use pullsense::probe::{Insertion, Probe};
 use pullsense::sim::{Command, EndGoal, Rig, RigConfig};
 use pullsense::world::World;
 
@@ -20,7 +20,7 @@ pub fn pressed_rig() -> Rig {
     let l = rig.arm().probe_m;
     rig.reset(v2(0.0, l), -std::f64::consts::FRAC_PI_2 + 0.4)
         .unwrap();
-    rig.insert(0.3);
+    rig.insert(Insertion::slow(0.3));
     rig
 }
 

@@ -2,10 +2,10 @@
 
 use super::World;
 use super::contact::{Hit, Solid, TOUCH_M};
-use crate::geometry::{Vec2, unit};
+use crate::geometry::{Vec2, unit, wrap_pi};
 use crate::probe::{
-    ArmGeometry, MotionEnd, MotionOutcome, Probe, RotationFreedom, Sensors, TactileContact,
-    TraceCommand, TraceControl, Turn,
+    ArmGeometry, Insertion, MotionEnd, MotionOutcome, Probe, RotationFreedom, Sensors,
+    TactileContact, TraceCommand, TraceControl, Turn,
 };
 use crate::sim::{RigConfig, RigError, arm_layout};
 
@@ -142,7 +142,24 @@ impl IdealProbe {
 
     fn advance_time(&mut self, seconds: f64) {
         self.time_s += seconds;
+        self.sensors.time_s = self.time_s;
         self.steps += 1;
+    }
+
+    /// The time the rig's insertion takes to cover `d`: the fast stretch at the approach speed,
+    /// the rest at the insertion speed; a touch within the fast stretch adds the back-off and
+    /// the slow return over it.
+    fn insert_time_s(&self, cmd: Insertion, d: f64) -> f64 {
+        let (fast, slow) = (self.cfg.approach_speed_mps, self.cfg.insert_speed_mps);
+        let cmd = Insertion::approach(cmd.fast_from_m, cmd.fast_to_m, cmd.max_m);
+        let in_fast = (d.min(cmd.fast_to_m) - cmd.fast_from_m).max(0.0);
+        let time = in_fast / fast + (d - in_fast) / slow;
+        if cmd.fast_at(d) && d < cmd.max_m {
+            let back = self.cfg.approach_backoff_m.min(d);
+            time + back / fast + back / slow
+        } else {
+            time
+        }
     }
 
     /// Turn by up to `delta` (signed); with `stop_on_contact`, stop at the first new contact.
@@ -254,7 +271,8 @@ impl Probe for IdealProbe {
         &self.sensors
     }
 
-    fn insert(&mut self, max_distance_m: f64) -> MotionOutcome {
+    fn insert(&mut self, cmd: Insertion) -> MotionOutcome {
+        let max_distance_m = cmd.max_m;
         let t = unit(self.angle);
         // Already touching ahead: the probe cannot advance at all.
         let nudge = t * 1e-6;
@@ -284,7 +302,7 @@ impl Probe for IdealProbe {
             let _ = self.refresh(0.0, Vec2::zeros());
             return self.done(MotionEnd::Blocked, 0.0);
         }
-        self.advance_time(d / self.cfg.insert_speed_mps);
+        self.advance_time(self.insert_time_s(cmd, d));
         self.done(end, d)
     }
 
@@ -375,10 +393,12 @@ impl Probe for IdealProbe {
         {
             return self.done(MotionEnd::Contact, 0.0);
         }
-        let dist = retract_m + (joint - back).norm();
+        let turn = wrap_pi(angle_rad - self.angle);
+        let retract_s = retract_m / self.cfg.free_speed_mps;
+        let move_s = self.cfg.free_move_s((joint - back).norm(), turn, len);
         self.joint = joint;
         self.angle = angle_rad;
-        self.advance_time(dist / self.cfg.free_speed_mps);
+        self.advance_time(retract_s + move_s);
         let _ = self.refresh(0.0, Vec2::zeros());
         self.done(MotionEnd::Limit, (joint - back).norm())
     }

@@ -238,6 +238,9 @@ pub struct MotionConfig {
     pub reapproach_tol_eps: f64,
     /// Tries of the get-clear ladder (retract, rise, back off) before a free move.
     pub get_clear_tries: usize,
+    /// A pass's insertion flies its guarded fast approach until the tip comes this near
+    /// anything the planner knows (traced contour, a lid's ends, an area's chord), metres.
+    pub slow_zone_m: f64,
 }
 
 impl Default for MotionConfig {
@@ -251,6 +254,7 @@ impl Default for MotionConfig {
             reapproach_back_m: 0.005,
             reapproach_tol_eps: 4.0,
             get_clear_tries: 3,
+            slow_zone_m: 0.01,
         }
     }
 }
@@ -350,6 +354,7 @@ impl PlannerConfig {
             ),
             ("motion.reapproach_back_m", self.motion.reapproach_back_m),
             ("motion.reapproach_tol_eps", self.motion.reapproach_tol_eps),
+            ("motion.slow_zone_m", self.motion.slow_zone_m),
         ] {
             if !(v.is_finite() && v > 0.0) {
                 return field(name, "must be a finite number > 0", v.to_string());

@@ -1,4 +1,5 @@
-//! The known contour: whether the planner's own output already joins an area's two ends.
+//! The known contour: whether the planner's own output already joins an area's two ends, and how
+//! far a line runs clear of everything it knows.
 //!
 //! An area is an unknown stretch between `A` and `B`. When earlier traces (`W1`) and closures
 //! (`W2`) already run from `A` to `B` without a gap of `eps` or more, the stretch is known and
@@ -6,7 +7,7 @@
 //! The test walks the sensed points only, never the world.
 
 use super::area::Area;
-use crate::geometry::Vec2;
+use crate::geometry::{Segment, Vec2};
 use std::collections::{HashMap, VecDeque};
 
 /// Whether the sensed contour (`w1` polylines and `w2` chords) joins `area.a` to `area.b` by a
@@ -139,5 +140,144 @@ mod tests {
             v2(1.0, 0.0),
         ];
         assert!(!joins(&area(), &[round], &[], 0.02, 0.01));
+    }
+}
+
+/// The stretch `(from, to)` of the line `tip + s·dir`, `0 <= s <= max_m`, that keeps clear of
+/// everything the planner knows or expects by `zone_m`: it ends `zone_m` before the line would
+/// first cross a segment of a sensed `w1` polyline or one of the `chords` (of the areas still
+/// open, closed or verified, behind which the unknown contour lies), and it keeps `zone_m` from
+/// every point where known surface ends (a polyline's ends, a lone sensed point, a lid's ends in
+/// `points`), beyond which the surface may turn any way. Of the stretches that are clear, the
+/// longest; `(0, 0)` if none is. Nothing is known to lie on it; what the planner does not know
+/// of may, which is why an approach flown on it is guarded.
+pub fn clear_span(
+    tip: Vec2,
+    dir: Vec2,
+    max_m: f64,
+    zone_m: f64,
+    known: KnownEdges<'_>,
+) -> (f64, f64) {
+    let edges = known
+        .w1
+        .iter()
+        .flat_map(|l| l.windows(2).map(|w| Segment::new(w[0], w[1])))
+        .chain(known.chords.iter().copied());
+    let end = edges
+        .filter_map(|e| e.ray_hit(tip, dir, 0.0).map(|s| s - zone_m))
+        .fold(max_m, f64::min);
+    let ends = known
+        .w1
+        .iter()
+        .flat_map(|l| [l.first(), l.last()])
+        .flatten()
+        .chain(known.points);
+    let mut near: Vec<(f64, f64)> = ends
+        .filter_map(|&p| {
+            let w = p - tip;
+            let along = w.dot(&dir);
+            let half2 = zone_m * zone_m - (w.norm_squared() - along * along);
+            (half2 >= 0.0).then(|| (along - half2.sqrt(), along + half2.sqrt()))
+        })
+        .collect();
+    near.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut best = (0.0, 0.0);
+    let mut from = 0.0f64;
+    for (lo, hi) in near.into_iter().chain([(end, f64::INFINITY)]) {
+        let to = lo.min(end);
+        if to - from > best.1 - best.0 {
+            best = (from, to);
+        }
+        from = from.max(hi);
+        if from >= end {
+            break;
+        }
+    }
+    best
+}
+
+/// What [`clear_span`] keeps clear of.
+#[derive(Debug, Clone, Copy)]
+pub struct KnownEdges<'a> {
+    /// Sensed polylines.
+    pub w1: &'a [Vec<Vec2>],
+    /// Known surface points.
+    pub points: &'a [Vec2],
+    /// Chords.
+    pub chords: &'a [Segment],
+}
+
+#[cfg(test)]
+mod clear_span_tests {
+    use super::*;
+
+    fn v(x: f64, y: f64) -> Vec2 {
+        Vec2::new(x, y)
+    }
+
+    fn known<'a>(w1: &'a [Vec<Vec2>], points: &'a [Vec2], chords: &'a [Segment]) -> KnownEdges<'a> {
+        KnownEdges { w1, points, chords }
+    }
+
+    fn close(a: (f64, f64), b: (f64, f64)) -> bool {
+        (a.0 - b.0).abs() < 1e-9 && (a.1 - b.1).abs() < 1e-9
+    }
+
+    const DOWN: Vec2 = Vec2::new(0.0, -1.0);
+
+    #[test]
+    fn nothing_known_ahead_is_the_whole_reach() {
+        let w1 = vec![vec![v(1.0, 0.0), v(1.0, -1.0)]];
+        let span = clear_span(v(0.0, 0.0), DOWN, 0.4, 0.01, known(&w1, &[], &[]));
+        assert_eq!(span, (0.0, 0.4));
+    }
+
+    #[test]
+    fn the_first_known_edge_or_chord_ahead_ends_it_short_of_it() {
+        let w1 = vec![vec![v(-1.0, -0.3), v(1.0, -0.3)]];
+        let chords = [Segment::new(v(-1.0, -0.2), v(1.0, -0.2))];
+        let span = clear_span(v(0.0, 0.0), DOWN, 1.0, 0.01, known(&w1, &[], &chords));
+        assert!(close(span, (0.0, 0.19)), "{span:?}");
+        let span = clear_span(v(0.0, 0.0), DOWN, 1.0, 0.01, known(&w1, &[], &[]));
+        assert!(close(span, (0.0, 0.29)), "{span:?}");
+        // Behind the tip counts for nothing; within the zone already leaves nothing clear.
+        let span = clear_span(v(0.0, -0.35), DOWN, 1.0, 0.01, known(&w1, &[], &[]));
+        assert_eq!(span, (0.0, 1.0));
+        let span = clear_span(v(0.0, -0.295), DOWN, 1.0, 0.01, known(&w1, &[], &[]));
+        assert_eq!(span, (0.0, 0.0));
+    }
+
+    #[test]
+    fn a_point_passed_within_the_zone_is_flown_past_slowly() {
+        // A lid's end 5 mm to the side of the line, 5 mm below the tip: clear only once the tip
+        // is 1 cm past it.
+        let p = [v(0.005, -0.005)];
+        let span = clear_span(v(0.0, 0.0), DOWN, 0.3, 0.01, known(&[], &p, &[]));
+        let half = (0.01f64.powi(2) - 0.005f64.powi(2)).sqrt();
+        assert!(close(span, (0.005 + half, 0.3)), "{span:?}");
+        // 2 cm to the side: never within the zone.
+        let p = [v(0.02, -0.1)];
+        let span = clear_span(v(0.0, 0.0), DOWN, 1.0, 0.01, known(&[], &p, &[]));
+        assert_eq!(span, (0.0, 1.0));
+        // A lone sensed point on the line, farther on: the longer stretch before it.
+        let w1 = vec![vec![v(0.0, -0.25)]];
+        let span = clear_span(v(0.0, 0.0), DOWN, 0.3, 0.01, known(&w1, &[], &[]));
+        assert!(close(span, (0.0, 0.24)), "{span:?}");
+    }
+
+    #[test]
+    fn a_line_along_a_traced_wall_is_clear_until_it_would_cross() {
+        // A wall x = 0.02 from above the tip's start down to y = -0.5: a line slanting towards
+        // it from x = 0 is clear until 1 cm before it would cross it.
+        let wall = vec![vec![v(0.02, 0.05), v(0.02, -0.5)]];
+        let dir = v(0.1, -1.0).normalize();
+        let span = clear_span(v(0.0, 0.0), dir, 1.0, 0.01, known(&wall, &[], &[]));
+        assert!(close(span, (0.0, 0.02 / dir.x - 0.01)), "{span:?}");
+        // A wall from y = -0.1 down, and a line parallel to it 5 mm off: clear until the tip
+        // nears the wall's upper end, and clear again once past it.
+        let wall = vec![vec![v(0.02, -0.1), v(0.02, -0.5)]];
+        let span = clear_span(v(0.015, 0.0), DOWN, 0.3, 0.01, known(&wall, &[], &[]));
+        let half = (0.01f64.powi(2) - 0.005f64.powi(2)).sqrt();
+        assert!(close(span, (0.1 + half, 0.3)), "{span:?}");
     }
 }

@@ -20,7 +20,7 @@
 use super::exploration::Exploration;
 use super::reason::Reason;
 use crate::geometry::{Segment, Vec2, cross};
-use crate::probe::{MotionEnd, Probe, Sensors, TraceCommand, TraceControl};
+use crate::probe::{Insertion, MotionEnd, Probe, Sensors, TraceCommand, TraceControl};
 
 /// Samples without a tip contact after which a trace counts as having left the surface.
 const LOST_SAMPLES: usize = 20;
@@ -109,7 +109,7 @@ impl Lid<'_> {
         if !ok {
             return false;
         }
-        let ins = self.probe.insert(2.0 * l + self.clear);
+        let ins = self.probe.insert(Insertion::slow(2.0 * l + self.clear));
         self.out.counters.insertions += 1;
         self.note();
         let s = self.probe.sensors().clone();
@@ -186,7 +186,7 @@ impl Lid<'_> {
                 Some(t) => Some(t),
                 None => {
                     // Contact lost: come down along the probe until the tip touches again.
-                    let ins = self.probe.insert(l);
+                    let ins = self.probe.insert(Insertion::slow(l));
                     self.out.counters.insertions += 1;
                     self.note();
                     self.probe

@@ -96,6 +96,53 @@ pub struct TraceCommand {
     pub max_distance_m: f64,
 }
 
+/// An insertion along the probe axis: how far it may go, and which stretch of that the caller
+/// knows to be clear of the surface (an approach the probe may fly fast).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Insertion {
+    /// Largest end-joint travel, metres.
+    pub max_m: f64,
+    /// Start of the stretch flown at the approach speed (travel from the start), metres.
+    pub fast_from_m: f64,
+    /// End of that stretch, metres (`fast_from_m <= fast_to_m <= max_m`; equal: none). The
+    /// fast stretch is guarded: a contact there ends it, the probe backs off and meets the
+    /// surface again at the insertion speed, so what an insertion reports is always a slow touch.
+    pub fast_to_m: f64,
+}
+
+impl Insertion {
+    /// All of it at the insertion speed.
+    pub fn slow(max_m: f64) -> Insertion {
+        Insertion {
+            max_m,
+            fast_from_m: 0.0,
+            fast_to_m: 0.0,
+        }
+    }
+
+    /// `from..to` of the travel at the approach speed, the rest at the insertion speed
+    /// (clamped to `0..=max_m`).
+    pub fn approach(from_m: f64, to_m: f64, max_m: f64) -> Insertion {
+        let max = max_m.max(0.0);
+        let to = to_m.clamp(0.0, max);
+        Insertion {
+            max_m,
+            fast_from_m: from_m.clamp(0.0, to),
+            fast_to_m: to,
+        }
+    }
+
+    /// Length of the fast stretch, metres.
+    pub fn fast_len_m(&self) -> f64 {
+        (self.fast_to_m - self.fast_from_m).max(0.0)
+    }
+
+    /// Whether the set point at `d` of the travel is in the fast stretch.
+    pub fn fast_at(&self, d: f64) -> bool {
+        d >= self.fast_from_m && d < self.fast_to_m
+    }
+}
+
 /// A probe that a planner can drive: primitive motions in, sensor readings out.
 ///
 /// Every motion is bounded in (simulated) time and returns an outcome; none may panic on any
@@ -106,8 +153,8 @@ pub trait Probe {
     /// The latest sensor snapshot.
     fn sensors(&self) -> &Sensors;
     /// Move the end joint along the probe axis towards the tip until the tip touches or
-    /// `max_distance_m` is covered.
-    fn insert(&mut self, max_distance_m: f64) -> MotionOutcome;
+    /// `cmd.max_m` is covered (see [`Insertion`] for the fast approach).
+    fn insert(&mut self, cmd: Insertion) -> MotionOutcome;
     /// Rotate the probe about the end joint (which stays put) until contact or `max_angle_rad`.
     fn swing(&mut self, turn: Turn, max_angle_rad: f64) -> MotionOutcome;
     /// Rotate the probe about the end joint by exactly `angle_rad` (signed, counter-clockwise

@@ -4,7 +4,8 @@
 use super::Tape;
 use crate::geometry::Vec2;
 use crate::probe::{
-    ArmGeometry, MotionOutcome, Probe, RotationFreedom, Sensors, TraceCommand, TraceControl, Turn,
+    ArmGeometry, Insertion, MotionOutcome, Probe, RotationFreedom, Sensors, TraceCommand,
+    TraceControl, Turn,
 };
 use std::sync::{Arc, Mutex, MutexGuard};
 
@@ -47,9 +48,18 @@ impl Probe for Recorder<'_> {
     fn sensors(&self) -> &Sensors {
         self.inner.sensors()
     }
-    fn insert(&mut self, max_distance_m: f64) -> MotionOutcome {
-        let detail = format!("up to {:.1} mm", max_distance_m * 1e3);
-        self.motion("insert", detail, |p| p.insert(max_distance_m))
+    fn insert(&mut self, cmd: Insertion) -> MotionOutcome {
+        let detail = if cmd.fast_len_m() > 0.0 {
+            format!(
+                "up to {:.1} mm, fast from {:.1} to {:.1} mm",
+                cmd.max_m * 1e3,
+                cmd.fast_from_m * 1e3,
+                cmd.fast_to_m * 1e3
+            )
+        } else {
+            format!("up to {:.1} mm", cmd.max_m * 1e3)
+        };
+        self.motion("insert", detail, |p| p.insert(cmd))
     }
     fn swing(&mut self, turn: Turn, max_angle_rad: f64) -> MotionOutcome {
         let detail = format!("{turn:?} up to {:.1}°", max_angle_rad.to_degrees());

@@ -11,6 +11,9 @@ pub const MIN_TAU0_NM: f64 = 0.05;
 pub const MAX_PROBE_RADIUS_M: f64 = 0.002;
 /// The slowest insertion that reaches the surface within a primitive's time budget, m/s.
 pub const MIN_INSERT_SPEED_MPS: f64 = 0.01;
+/// The fastest guarded approach of an insertion, m/s (insertions up to this speed are
+/// validated in `tests/config_matrix.rs`).
+pub const MAX_APPROACH_SPEED_MPS: f64 = 0.2;
 /// The fastest trace that follows the surface, m/s.
 pub const MAX_TRACE_SPEED_MPS: f64 = 0.3;
 /// The least damping ratio of the drive in use (see [`RigConfig::drive_damping_ratio`]) at which
@@ -83,8 +86,14 @@ pub struct RigConfig {
     pub angle_kd_nms_per_rad: f64,
     /// Reference torque `tau0` of the tracing law, N·m.
     pub tau0_nm: f64,
-    /// Insertion (approach) speed of the end joint, m/s.
+    /// Insertion speed of the end joint (the speed every touch is made at), m/s.
     pub insert_speed_mps: f64,
+    /// Speed of an insertion's guarded fast approach (the part its caller knows to be clear),
+    /// m/s; at most [`MAX_APPROACH_SPEED_MPS`], at least `insert_speed_mps`.
+    pub approach_speed_mps: f64,
+    /// How far an insertion backs off after its fast approach touched, before it comes in
+    /// again at the insertion speed, metres.
+    pub approach_backoff_m: f64,
     /// Tracing speed of the end joint, m/s.
     pub trace_speed_mps: f64,
     /// Swing speed of the probe, rad/s.
@@ -146,6 +155,8 @@ impl Default for RigConfig {
             angle_kd_nms_per_rad: 0.2,
             tau0_nm: 0.3,
             insert_speed_mps: 0.05,
+            approach_speed_mps: 0.2,
+            approach_backoff_m: 0.005,
             trace_speed_mps: 0.1,
             swing_speed_radps: 0.6,
             free_speed_mps: 0.3,
@@ -164,6 +175,13 @@ impl Default for RigConfig {
 }
 
 impl RigConfig {
+    /// How long a free move of the end joint by `dist_m` that turns the probe by `turn_rad`
+    /// takes, seconds: the joint at `free_speed_mps`, the turn no faster than moves the tip of
+    /// a `probe_m` probe at that speed about the joint.
+    pub fn free_move_s(&self, dist_m: f64, turn_rad: f64, probe_m: f64) -> f64 {
+        (dist_m.max(turn_rad.abs() * probe_m) / self.free_speed_mps).max(self.dt_s)
+    }
+
     /// The active Cartesian gains.
     pub fn gains(&self) -> Gains {
         match self.drive {
@@ -282,6 +300,14 @@ impl RigConfig {
                 self.insert_speed_mps
             ));
         }
+        if !(self.approach_speed_mps >= self.insert_speed_mps
+            && self.approach_speed_mps <= MAX_APPROACH_SPEED_MPS)
+        {
+            return Err(format!(
+                "field `rig.approach_speed_mps`: {} is outside [insert_speed_mps = {}, {MAX_APPROACH_SPEED_MPS}] m/s (the fast approach is never slower than an insertion, and faster ones are not validated)",
+                self.approach_speed_mps, self.insert_speed_mps
+            ));
+        }
         if self.trace_speed_mps > MAX_TRACE_SPEED_MPS {
             return Err(format!(
                 "field `rig.trace_speed_mps`: {} exceeds {MAX_TRACE_SPEED_MPS} m/s (faster traces overshoot the surface they follow)",
@@ -293,6 +319,7 @@ impl RigConfig {
             ("trace_speed_mps", self.trace_speed_mps),
             ("swing_speed_radps", self.swing_speed_radps),
             ("free_speed_mps", self.free_speed_mps),
+            ("approach_backoff_m", self.approach_backoff_m),
             ("probe_torque_nm", self.probe_torque_nm),
             ("free_turn_rad", self.free_turn_rad),
             ("contact_threshold_n", self.contact_threshold_n),

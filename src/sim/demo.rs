@@ -2,7 +2,7 @@
 
 use super::{Instruments, Rig, RigConfig, RigError};
 use crate::geometry::Vec2;
-use crate::probe::{MotionOutcome, Probe, TraceCommand, TraceControl, Turn};
+use crate::probe::{Insertion, MotionOutcome, Probe, TraceCommand, TraceControl, Turn};
 use crate::world::World;
 
 /// What the demo did.
@@ -33,14 +33,14 @@ pub fn run_demo(world: &World, cfg: &RigConfig) -> Result<DemoReport, RigError> 
     rig.reset(start, -std::f64::consts::FRAC_PI_2)?;
     let t0 = std::time::Instant::now();
     let mut steps = Vec::new();
-    steps.push(("insert".to_string(), rig.insert(2.0 * l)));
+    steps.push(("insert".to_string(), rig.insert(Insertion::slow(2.0 * l))));
     let free = rig.rotation_freedom();
     let turn = if free.ccw_free { Turn::Ccw } else { Turn::Cw };
     let swing = rig.swing(turn, 0.8);
     let back = -turn.sign() * 0.5 * swing.travelled;
     steps.push((format!("swing {turn:?}"), swing));
     steps.push(("rotate back half".to_string(), rig.rotate_by(back)));
-    steps.push(("insert".to_string(), rig.insert(2.0 * l)));
+    steps.push(("insert".to_string(), rig.insert(Insertion::slow(2.0 * l))));
     // Pull: move the joint away from the tip, horizontally, with the torque pressing the tip
     // down onto the surface.
     let t = rig.sensors().probe_dir;

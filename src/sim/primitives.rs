@@ -5,8 +5,8 @@ use super::Rig;
 use super::controller::{Command, EndGoal};
 use crate::geometry::{Vec2, wrap_pi};
 use crate::probe::{
-    ArmGeometry, MotionEnd, MotionOutcome, Probe, RotationFreedom, Sensors, TraceCommand,
-    TraceControl, Turn,
+    ArmGeometry, Insertion, MotionEnd, MotionOutcome, Probe, RotationFreedom, Sensors,
+    TraceCommand, TraceControl, Turn,
 };
 
 /// Force at which a lagging set point counts as blocked, N.
@@ -33,15 +33,42 @@ const PRELOAD_SETTLE_S: f64 = 0.3;
 const PRELOAD_STEADY_STEPS: usize = 10;
 
 impl Rig {
-    /// [`Probe::insert`]'s motion (its steps count as an approach for the instruments).
-    fn insert_along_axis(&mut self, max_distance_m: f64) -> MotionOutcome {
+    /// [`Probe::insert`]'s motion (its steps count as an approach for the instruments): the
+    /// guarded fast stretch between slow ones; a touch during the fast stretch backs off
+    /// [`RigConfig::approach_backoff_m`](super::RigConfig) and comes in again slowly.
+    fn insert_along_axis(&mut self, cmd: Insertion) -> MotionOutcome {
         let s0 = Rig::sensors(self).clone();
         let (dir, angle) = (s0.probe_dir, s0.probe_angle());
-        let speed = self.config().insert_speed_mps;
-        let (end, travelled) =
-            self.linear(dir, speed, max_distance_m, EndGoal::Angle(angle), |s, _| {
-                s.in_contact().then_some(MotionEnd::Contact)
-            });
+        let (p0, max_m) = (s0.joint_pos, cmd.max_m);
+        let touched = |s: &Sensors, _: f64| s.in_contact().then_some(MotionEnd::Contact);
+        let cmd = Insertion::approach(cmd.fast_from_m, cmd.fast_to_m, max_m);
+        let profile = Profile {
+            fast: cmd,
+            fast_mps: self.config().approach_speed_mps,
+            slow_mps: self.config().insert_speed_mps,
+        };
+        let (mut end, mut travelled, set_point) =
+            self.profiled(dir, profile, max_m, EndGoal::Angle(angle), touched);
+        if end == MotionEnd::Contact && cmd.fast_at(set_point) {
+            // Touched at the approach speed: back off and make the touch slowly.
+            let back = self.config().approach_backoff_m.min(travelled.max(0.0));
+            self.linear(
+                -dir,
+                profile.fast_mps,
+                back,
+                EndGoal::Angle(angle),
+                |_, _| None,
+            );
+            let here = (Rig::sensors(self).joint_pos - p0).dot(&dir);
+            let (e, t) = self.linear(
+                dir,
+                profile.slow_mps,
+                (max_m - here).max(0.0),
+                EndGoal::Angle(angle),
+                touched,
+            );
+            (end, travelled) = (e, here + t);
+        }
         if end == MotionEnd::Contact {
             // Stop the set point just past where the joint is, so the tip rests on what it
             // touched with the preload force.
@@ -113,19 +140,41 @@ impl Rig {
     }
 
     /// Drive the set point along `p0 + dir·d(t)` at `speed` until `done` says so.
-    ///
-    /// `Blocked` is a jam: the joint fell more than [`BLOCK_FORCE_N`]` / kp` behind the moving
-    /// set point, or settled after arrival held back by more than [`ARRIVE_FORCE_N`]` / kp`.
-    /// A joint that settles within that of the set point got where it was sent (a pressed tip
-    /// keeps it a compliance offset short): `Limit`.
     fn linear<F>(
         &mut self,
         dir: Vec2,
         speed: f64,
         max_d: f64,
         end: EndGoal,
-        mut done: F,
+        done: F,
     ) -> (MotionEnd, f64)
+    where
+        F: FnMut(&Sensors, f64) -> Option<MotionEnd>,
+    {
+        let flat = Profile {
+            fast: Insertion::slow(max_d),
+            fast_mps: speed,
+            slow_mps: speed,
+        };
+        let (e, travelled, _) = self.profiled(dir, flat, max_d, end, done);
+        (e, travelled)
+    }
+
+    /// Drive the set point along `p0 + dir·d(t)`, at `profile`'s speeds, until `done` says so;
+    /// also how far the set point had gone.
+    ///
+    /// `Blocked` is a jam: the joint fell more than [`BLOCK_FORCE_N`]` / kp` behind the moving
+    /// set point, or settled after arrival held back by more than [`ARRIVE_FORCE_N`]` / kp`.
+    /// A joint that settles within that of the set point got where it was sent (a pressed tip
+    /// keeps it a compliance offset short): `Limit`.
+    fn profiled<F>(
+        &mut self,
+        dir: Vec2,
+        profile: Profile,
+        max_d: f64,
+        end: EndGoal,
+        mut done: F,
+    ) -> (MotionEnd, f64, f64)
     where
         F: FnMut(&Sensors, f64) -> Option<MotionEnd>,
     {
@@ -137,6 +186,7 @@ impl Rig {
         let mut d = 0.0;
         let mut arrived_s = 0.0;
         for _ in 0..timeout {
+            let speed = profile.speed_at(d);
             d = (d + speed * dt).min(max_d);
             let moving = d < max_d;
             if !moving {
@@ -152,15 +202,15 @@ impl Rig {
             let s = self.sensors();
             let travelled = (s.joint_pos - p0).dot(&dir);
             if let Some(e) = done(s, travelled) {
-                return (e, travelled);
+                return (e, travelled, d);
             }
             if (target - s.joint_pos).norm() > lag_max {
-                return (MotionEnd::Blocked, travelled);
+                return (MotionEnd::Blocked, travelled, d);
             }
             if !moving {
                 let short = (target - s.joint_pos).norm();
                 if short < 5e-4 {
-                    return (MotionEnd::Limit, travelled);
+                    return (MotionEnd::Limit, travelled, d);
                 }
                 let settled = arrived_s >= SETTLE_MIN_S && s.joint_vel.norm() < SETTLED_MPS;
                 if settled || arrived_s > SETTLE_S {
@@ -171,14 +221,35 @@ impl Rig {
                     } else {
                         MotionEnd::Blocked
                     };
-                    return (end, travelled);
+                    return (end, travelled, d);
                 }
             }
         }
         let travelled = (self.sensors().joint_pos - p0).dot(&dir);
-        (MotionEnd::Timeout, travelled)
+        (MotionEnd::Timeout, travelled, d)
     }
+}
 
+/// A linear motion's speeds: `fast_mps` over the fast stretch of the set point's travel,
+/// `slow_mps` elsewhere.
+#[derive(Debug, Clone, Copy)]
+struct Profile {
+    fast: Insertion,
+    fast_mps: f64,
+    slow_mps: f64,
+}
+
+impl Profile {
+    fn speed_at(&self, d: f64) -> f64 {
+        if self.fast.fast_at(d) {
+            self.fast_mps
+        } else {
+            self.slow_mps
+        }
+    }
+}
+
+impl Rig {
     /// Turn the probe about the held end joint towards `a0 + delta`; `stop_on_contact` ends the
     /// turn at the first new contact.
     fn turn(&mut self, delta: f64, stop_on_contact: bool) -> (MotionEnd, f64) {
@@ -223,9 +294,9 @@ impl Probe for Rig {
         Rig::sensors(self)
     }
 
-    fn insert(&mut self, max_distance_m: f64) -> MotionOutcome {
+    fn insert(&mut self, cmd: Insertion) -> MotionOutcome {
         self.approach = true;
-        let out = self.insert_along_axis(max_distance_m);
+        let out = self.insert_along_axis(cmd);
         self.approach = false;
         out
     }
@@ -304,7 +375,7 @@ impl Probe for Rig {
         if retract_m > 0.0 {
             self.linear(
                 -s0.probe_dir,
-                speed.min(0.1),
+                speed,
                 retract_m,
                 EndGoal::Angle(a0),
                 |_, _| None,
@@ -314,9 +385,7 @@ impl Probe for Rig {
         let a1 = Rig::sensors(self).probe_angle();
         let da = wrap_pi(angle_rad - a1);
         let dist = (joint - p1).norm();
-        let duration = (dist / speed)
-            .max(da.abs() / self.config().swing_speed_radps)
-            .max(self.dt());
+        let duration = self.config().free_move_s(dist, da, Rig::arm(self).probe_m);
         let n = self.steps_for(duration);
         let dir = if dist > 0.0 {
             (joint - p1) / dist

@@ -6,7 +6,7 @@ use super::super::regions::swing_limits;
 use super::super::tracing::{FinalState, final_state};
 use super::Run;
 use crate::probe::Probe as _;
-use crate::probe::{MotionEnd, Turn};
+use crate::probe::{Insertion, MotionEnd, Turn};
 
 impl Run<'_> {
     /// Swing–divide–insert from `start` until the tip converges; returns the final posture and
@@ -37,7 +37,7 @@ impl Run<'_> {
             let sw = self.probe.swing(turn, limit);
             self.probe
                 .rotate_by(-turn.sign() * self.cfg.motion.divide_frac * sw.travelled);
-            let ins = self.probe.insert(reach);
+            let ins = self.probe.insert(Insertion::slow(reach));
             let s = self.probe.sensors();
             let Some(tip) = Posture::tip(s).filter(|_| ins.end == MotionEnd::Contact) else {
                 break;

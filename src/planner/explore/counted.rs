@@ -5,7 +5,8 @@ use super::super::exploration::PlannerCounters;
 use super::super::primitive_time::PrimitiveTime;
 use crate::geometry::Vec2;
 use crate::probe::{
-    ArmGeometry, MotionOutcome, Probe, RotationFreedom, Sensors, TraceCommand, TraceControl, Turn,
+    ArmGeometry, Insertion, MotionOutcome, Probe, RotationFreedom, Sensors, TraceCommand,
+    TraceControl, Turn,
 };
 
 /// A [`Probe`] that counts what passes through it.
@@ -49,10 +50,10 @@ impl Probe for Counted<'_> {
     fn sensors(&self) -> &Sensors {
         self.inner.sensors()
     }
-    fn insert(&mut self, max_distance_m: f64) -> MotionOutcome {
+    fn insert(&mut self, cmd: Insertion) -> MotionOutcome {
         self.counts.insertions += 1;
         let t0 = self.now();
-        let out = self.inner.insert(max_distance_m);
+        let out = self.inner.insert(cmd);
         self.time.insert_s += self.now() - t0;
         self.moved(out)
     }

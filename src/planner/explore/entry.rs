@@ -9,7 +9,7 @@ use super::motion::lid_up;
 use super::passes::{LineContext, PassLine, candidate_lines};
 use crate::geometry::{Segment, angle_of};
 use crate::probe::Probe as _;
-use crate::probe::{Face, MotionEnd};
+use crate::probe::{Face, Insertion, MotionEnd};
 
 /// What one pass found.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -90,7 +90,10 @@ impl Run<'_> {
         if let Err(end) = self.go_to(lid, joint, angle_of(dir)) {
             return (self.failed_or_side(end), None);
         }
-        let mut ins = self.probe.insert(reach);
+        // Fly fast where the tip keeps `slow_zone_m` clear of all it knows of.
+        let s = self.probe.sensors();
+        let (from, to) = self.clear_span(lid, s.joint_pos + s.probe_dir * l, s.probe_dir, reach);
+        let mut ins = self.probe.insert(Insertion::approach(from, to, reach));
         let reinserts = if self.cfg.uses(Fallback::Reinsert) {
             self.cfg.motion.reinserts
         } else {
@@ -102,7 +105,7 @@ impl Run<'_> {
             if ins.end != MotionEnd::Contact || self.probe.sensors().in_contact() {
                 break;
             }
-            ins = self.probe.insert(reach);
+            ins = self.probe.insert(Insertion::slow(reach));
             reinserted = true;
         }
         if ins.end != MotionEnd::Contact {

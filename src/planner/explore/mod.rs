@@ -48,6 +48,8 @@ pub(super) struct Run<'a> {
     /// `W1` as the planner plans with it: the traced contact points on the probe's axis
     /// (`out.w1` holds the same contacts on the probe's surface).
     w1_axis: Vec<Vec<Vec2>>,
+    /// The chords of the areas open when the current one was taken up (it included).
+    open_chords: Vec<Segment>,
 }
 
 /// Explore every lid `(A0, B0)` with `probe`; `eps` is the world's smoothness scale.
@@ -72,6 +74,7 @@ pub fn explore(
         seen: Vec::new(),
         evidence: Evidence::default(),
         w1_axis: Vec::new(),
+        open_chords: Vec::new(),
     };
     for &(a0, b0) in lids {
         let lid = Segment::new(a0, b0);
@@ -198,8 +201,32 @@ impl Run<'_> {
         self.push_area(l, stack);
     }
 
+    /// The stretch of the tip's line from `tip` along `dir` (at most `max_m`) that keeps
+    /// `motion.slow_zone_m` clear of everything known on `lid`'s side ([`known::clear_span`]): the
+    /// traced contour, the lid's ends, and the chords of the areas open, closed or verified.
+    fn clear_span(&self, lid: Segment, tip: Vec2, dir: Vec2, max_m: f64) -> (f64, f64) {
+        let closed = self.out.w2.iter().chain(&self.out.w3);
+        let chords: Vec<Segment> = self
+            .open_chords
+            .iter()
+            .copied()
+            .chain(closed.map(|c| Segment::new(c[0], c[1])))
+            .collect();
+        let known = known::KnownEdges {
+            w1: &self.w1_axis,
+            points: &[lid.a, lid.b],
+            chords: &chords,
+        };
+        known::clear_span(tip, dir, max_m, self.cfg.motion.slow_zone_m, known)
+    }
+
     /// One unknown area, from its closure tests to tracing.
     fn area(&mut self, area: Area, lid: Segment, stack: &mut Vec<Area>) {
+        self.open_chords = stack
+            .iter()
+            .chain(std::iter::once(&area))
+            .map(|a| Segment::new(a.a, a.b))
+            .collect();
         if area.closes_below(self.scale.eps) {
             self.out.w2.push([area.a, area.b]);
             self.out.counters.w2_closures += 1;

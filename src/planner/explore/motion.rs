@@ -4,8 +4,8 @@
 use super::super::area::{Area, Destination, Posture};
 use super::Run;
 use crate::geometry::{Segment, Vec2, angle_of, unit};
-use crate::probe::MotionEnd;
 use crate::probe::Probe as _;
+use crate::probe::{Insertion, MotionEnd};
 
 /// Which line a re-approach comes in on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -138,7 +138,7 @@ impl Run<'_> {
             self.evidence.record(Some(end));
             return None;
         }
-        let ins = self.probe.insert(back + tol);
+        let ins = self.probe.insert(Insertion::slow(back + tol));
         let s = self.probe.sensors();
         let stuck = matches!(ins.end, MotionEnd::Timeout | MotionEnd::Blocked) && !s.in_contact();
         self.evidence.record(stuck.then_some(ins.end));
