@@ -58,7 +58,12 @@ fn a_slot_met_only_at_grazing_angles_is_traced_through_the_graze_rules() {
     let graze = |f: Fallback| e.found_by.fallbacks.get(&f).copied().unwrap_or(0);
     let rescued = graze(Fallback::FeltGraze) + graze(Fallback::EndTraces);
     assert!(rescued >= 10, "{:?}", e.found_by);
-    assert_eq!(r.status, pullsense::eval::RunStatus::Complete, "{:?}", e.counters);
+    assert_eq!(
+        r.status,
+        pullsense::eval::RunStatus::Complete,
+        "{:?}",
+        e.counters
+    );
     assert!(
         r.metrics.coverage >= 0.95,
         "coverage {}",

@@ -58,17 +58,31 @@ impl Scale {
         along > 0.0 && along < len && !self.same(p, area.a) && !self.same(p, area.b)
     }
 
+    /// Whether `p` lies on the chord's own line past one of its ends (within `same_m` of the
+    /// line, farther than `same_m` beyond the end): the surface the chord lies along, continuing
+    /// past that end, not the area's contour between the ends.
+    pub fn past_an_end_on_the_line(&self, area: &Area, p: Vec2) -> bool {
+        let d = area.b - area.a;
+        let len = d.norm();
+        let along = (p - area.a).dot(&d) / len;
+        let off = cross(d, p - area.a).abs() / len;
+        off < self.same_m && (along < -self.same_m || along > len + self.same_m)
+    }
+
     /// Whether a tip contact found by `line` enters the area: a new point, met beyond the chord
-    /// (or, for Theorem 1's lines, between its ends).
+    /// (or, for Theorem 1's lines, between its ends), and not on the chord's line past an end.
     pub fn accepts(&self, area: &Area, line: &PassLine, p: Vec2) -> bool {
         self.clear_of_ends(area, p)
+            && !self.past_an_end_on_the_line(area, p)
             && (self.crossed_chord(area, line, p)
                 || (line.accept == Acceptance::BetweenEnds && self.between_ends(area, p)))
     }
 
     /// Whether a side contact met on `line` is a point of the area's contour.
     pub fn accepts_side(&self, area: &Area, line: &PassLine, p: Vec2) -> bool {
-        self.clear_of_ends(area, p) && self.crossed_chord(area, line, p)
+        self.clear_of_ends(area, p)
+            && !self.past_an_end_on_the_line(area, p)
+            && self.crossed_chord(area, line, p)
     }
 
     /// Whether a contact lies on the area's own contour (`Int(AB)`): strictly beyond its chord,
@@ -132,6 +146,29 @@ mod tests {
         let at_end = down_at(0.05, Acceptance::BetweenEnds);
         assert!(!SCALE.accepts(&a, &at_end, v2(0.0502, -0.02)));
         assert!(!SCALE.clear_of_ends(&a, v2(-0.0502, -0.02)));
+    }
+
+    #[test]
+    fn a_contact_on_the_chords_line_past_an_end_never_counts() {
+        let a = area();
+        // A line crossing the chord near B at a grazing angle, landing on the chord's line 3 mm
+        // past B (0.08 mm below it).
+        let line = PassLine {
+            family: PassFamily::QuarterAims,
+            on_lid: v2(-0.155, -0.018),
+            aim: v2(0.045, -0.02),
+            accept: Acceptance::BeyondChord,
+        };
+        let past = v2(0.053, -0.02008);
+        assert!(SCALE.crossed_chord(&a, &line, past));
+        assert!(SCALE.past_an_end_on_the_line(&a, past));
+        assert!(!SCALE.accepts(&a, &line, past));
+        assert!(!SCALE.accepts_side(&a, &line, past));
+        // The same distance past B but below the line is the contour beyond: it counts.
+        assert!(!SCALE.past_an_end_on_the_line(&a, v2(0.053, -0.03)));
+        assert!(SCALE.accepts(&a, &line, v2(0.053, -0.03)));
+        // On the line between the ends is not past an end.
+        assert!(!SCALE.past_an_end_on_the_line(&a, v2(0.02, -0.02)));
     }
 
     #[test]
