@@ -73,7 +73,7 @@ const CORNERS: &[(&str, &str)] = &[
     ),
     (
         "fast speeds",
-        "[rig]\ninsert_speed_mps = 0.2\ntrace_speed_mps = 0.3\nswing_speed_radps = 2.0\nfree_speed_mps = 1.0",
+        "[rig]\ninsert_speed_mps = 0.2\ntrace_speed_mps = 0.3\nswing_speed_radps = 2.0\nfree_speed_mps = 1.0\napproach_speed_mps = 0.2",
     ),
 ];
 

@@ -168,8 +168,9 @@ fn the_tracing_cases_and_the_escape_occur_across_the_hand_made_and_some_random_w
 fn the_fast_approach_saves_insertion_time_and_changes_no_decision() {
     // On exact geometry a touch is the same at any speed, so flying the known-clear stretches
     // fast must leave every sensed point and decision as it was, and only cost less time.
-    let mut slow = Config::default();
-    slow.rig.approach_speed_mps = slow.rig.insert_speed_mps;
+    let slow = Config::default();
+    let mut fast = Config::default();
+    fast.rig.approach_speed_mps = 0.2;
     let mut saved = 0;
     for name in ["fig17-pit", "stepped-pit", "undercut-pocket"] {
         let w = common::hand_made(name);
@@ -183,7 +184,7 @@ fn the_fast_approach_saves_insertion_time_and_changes_no_decision() {
                 },
             )
         };
-        let (fast, slow) = (run(Config::default()), run(slow.clone()));
+        let (fast, slow) = (run(fast.clone()), run(slow.clone()));
         let (f, s) = (&fast.record, &slow.record);
         let (ef, es) = (fast.exploration.unwrap(), slow.exploration.unwrap());
         assert_eq!(ef.w1, es.w1, "{name}");

@@ -34,9 +34,15 @@ fn insert_stops_at_the_first_touch_of_the_tip() {
     );
 }
 
-/// A v-groove insertion from 2 cm above the lid, down the middle: `(tip y, sim time, outcome)`.
+/// A v-groove insertion from 2 cm above the lid, down the middle, with the fast approach at
+/// 0.2 m/s: `(tip y, sim time, outcome)`.
 fn groove_insertion(cmd: Insertion) -> (f64, f64, MotionEnd) {
-    let (w, mut rig) = rig_over("v-groove");
+    let w = common::hand_made("v-groove");
+    let cfg = RigConfig {
+        approach_speed_mps: 0.2,
+        ..RigConfig::default()
+    };
+    let mut rig = Rig::new(&w, &cfg).unwrap();
     let (a, b) = w.lid_points(w.lids()[0]);
     let above = rig.arm().probe_m + 0.02;
     rig.reset((a + b) * 0.5 + v2(0.0, above), -FRAC_PI_2)

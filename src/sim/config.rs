@@ -88,8 +88,9 @@ pub struct RigConfig {
     pub tau0_nm: f64,
     /// Insertion speed of the end joint (the speed every touch is made at), m/s.
     pub insert_speed_mps: f64,
-    /// Speed of an insertion's guarded fast approach (the part its caller knows to be clear),
-    /// m/s; at most [`MAX_APPROACH_SPEED_MPS`], at least `insert_speed_mps`.
+    /// Speed of an insertion's guarded fast approach (the stretch its caller knows to be
+    /// clear), m/s: 0 (the default) flies it at `insert_speed_mps` like the rest; otherwise at
+    /// least `insert_speed_mps` and at most [`MAX_APPROACH_SPEED_MPS`].
     pub approach_speed_mps: f64,
     /// How far an insertion backs off after its fast approach touched, before it comes in
     /// again at the insertion speed, metres.
@@ -155,7 +156,7 @@ impl Default for RigConfig {
             angle_kd_nms_per_rad: 0.2,
             tau0_nm: 0.3,
             insert_speed_mps: 0.05,
-            approach_speed_mps: 0.2,
+            approach_speed_mps: 0.0,
             approach_backoff_m: 0.005,
             trace_speed_mps: 0.1,
             swing_speed_radps: 0.6,
@@ -180,6 +181,16 @@ impl RigConfig {
     /// a `probe_m` probe at that speed about the joint.
     pub fn free_move_s(&self, dist_m: f64, turn_rad: f64, probe_m: f64) -> f64 {
         (dist_m.max(turn_rad.abs() * probe_m) / self.free_speed_mps).max(self.dt_s)
+    }
+
+    /// The speed an insertion flies its fast stretch at, m/s (`insert_speed_mps` when the fast
+    /// approach is off).
+    pub fn approach_mps(&self) -> f64 {
+        if self.approach_speed_mps > 0.0 {
+            self.approach_speed_mps
+        } else {
+            self.insert_speed_mps
+        }
     }
 
     /// The active Cartesian gains.
@@ -300,11 +311,13 @@ impl RigConfig {
                 self.insert_speed_mps
             ));
         }
-        if !(self.approach_speed_mps >= self.insert_speed_mps
-            && self.approach_speed_mps <= MAX_APPROACH_SPEED_MPS)
+        let off = self.approach_speed_mps == 0.0;
+        if !(off
+            || (self.approach_speed_mps >= self.insert_speed_mps
+                && self.approach_speed_mps <= MAX_APPROACH_SPEED_MPS))
         {
             return Err(format!(
-                "field `rig.approach_speed_mps`: {} is outside [insert_speed_mps = {}, {MAX_APPROACH_SPEED_MPS}] m/s (the fast approach is never slower than an insertion, and faster ones are not validated)",
+                "field `rig.approach_speed_mps`: {} is neither 0 (off) nor within [insert_speed_mps = {}, {MAX_APPROACH_SPEED_MPS}] m/s (the fast approach is never slower than an insertion, and faster ones are not validated)",
                 self.approach_speed_mps, self.insert_speed_mps
             ));
         }
