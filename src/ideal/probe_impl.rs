@@ -151,11 +151,7 @@ impl IdealProbe {
     /// the slow return over it.
     fn insert_time_s(&self, cmd: Insertion, d: f64) -> f64 {
         let (fast, slow) = (self.cfg.approach_mps(), self.cfg.insert_speed_mps);
-        let cmd = if self.cfg.approach_speed_mps > 0.0 {
-            Insertion::approach(cmd.fast_from_m, cmd.fast_to_m, cmd.max_m)
-        } else {
-            Insertion::slow(cmd.max_m)
-        };
+        let cmd = self.cfg.insertion(cmd);
         let in_fast = (d.min(cmd.fast_to_m) - cmd.fast_from_m).max(0.0);
         let time = in_fast / fast + (d - in_fast) / slow;
         if cmd.fast_at(d) && d < cmd.max_m {

@@ -1,6 +1,7 @@
 //! `RigConfig`: every physical and control parameter of the rig, with units.
 
 use super::ProbeConfig;
+use crate::probe::Insertion;
 use serde::{Deserialize, Serialize};
 
 /// The largest time step the rig is validated at, seconds.
@@ -190,6 +191,16 @@ impl RigConfig {
             self.approach_speed_mps
         } else {
             self.insert_speed_mps
+        }
+    }
+
+    /// The insertion a backend flies for `cmd`: its fast stretch clamped to its travel, or none
+    /// when the fast approach is off.
+    pub fn insertion(&self, cmd: Insertion) -> Insertion {
+        if self.approach_speed_mps > 0.0 {
+            Insertion::approach(cmd.fast_from_m, cmd.fast_to_m, cmd.max_m)
+        } else {
+            Insertion::slow(cmd.max_m)
         }
     }
 

@@ -41,11 +41,7 @@ impl Rig {
         let (dir, angle) = (s0.probe_dir, s0.probe_angle());
         let (p0, max_m) = (s0.joint_pos, cmd.max_m);
         let touched = |s: &Sensors, _: f64| s.in_contact().then_some(MotionEnd::Contact);
-        let cmd = if self.config().approach_speed_mps > 0.0 {
-            Insertion::approach(cmd.fast_from_m, cmd.fast_to_m, max_m)
-        } else {
-            Insertion::slow(max_m)
-        };
+        let cmd = self.config().insertion(cmd);
         let profile = Profile {
             fast: cmd,
             fast_mps: self.config().approach_mps(),
