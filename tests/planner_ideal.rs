@@ -31,10 +31,11 @@ fn every_hand_made_world_is_traced_by_pulling() {
             "{name}: shape error {}",
             m.shape_error_max_m
         );
-        // Measured: at most 1.12% (fig18-complex, whose lid-sized probe of 0.27 m leaves slivers
-        // past its convex corners that only lines grazing two corners reach); the rest <= 0.22%.
+        // Measured: at most 0.22% (bent-slot); fig18-complex, whose slivers past its convex
+        // corners only lines grazing two corners reach, went from 1.12% to 0 with `graze` and
+        // the rule that a bulge over a chord lies inside `G`.
         assert!(
-            m.false_w3_m <= 0.015 * m.touchable_length_m,
+            m.false_w3_m <= 0.01 * m.touchable_length_m,
             "{name}: false W3 {}",
             m.false_w3_m
         );
@@ -120,7 +121,7 @@ fn every_hand_made_world_ends_with_a_scored_record() {
         assert!(entered > 0, "{}: {:?}", r.world, r.found_by);
         assert_eq!(
             json["found_by"]["passes"].as_object().unwrap().len(),
-            8,
+            9,
             "every family is listed, even at zero"
         );
         assert!(r.primitives >= r.insertions + r.swings + r.traces);
@@ -155,13 +156,13 @@ fn the_tracing_cases_and_the_escape_occur_across_the_hand_made_and_some_random_w
         "{cases:?}"
     );
     assert!(
-        total.escapes > 0
-            && total.w2_closures > 0
-            && total.w3_verdicts > 0
-            && total.swings > 0
-            && total.known_closures > 0,
+        total.escapes > 0 && total.w2_closures > 0 && total.w3_verdicts > 0 && total.swings > 0,
         "{total:?}"
     );
+    // The known closure (`known::joins`, unit-tested there) fired on these worlds until a lid
+    // end stopped counting as a new point and a bulge over a chord had to lie inside `G`; it
+    // now fires on none of them, nor on `mixed` seeds 0..400: the stretches it closed were
+    // areas made from such points.
 }
 
 #[test]

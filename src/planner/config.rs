@@ -27,11 +27,14 @@ pub enum PassFamily {
     Fan,
     /// Lines turned about chord points next to each end (the pivot ladder).
     Pivot,
+    /// Lines that graze two known corners: from just inside a lid end, past an area end on the
+    /// area's side (the deepest lines into a pocket behind that end).
+    Graze,
 }
 
 impl PassFamily {
     /// Every family, in the default order.
-    pub const ALL: [PassFamily; 8] = [
+    pub const ALL: [PassFamily; 9] = [
         PassFamily::Theorem1,
         PassFamily::GvMiss,
         PassFamily::QuarterAims,
@@ -40,6 +43,7 @@ impl PassFamily {
         PassFamily::AboveChord,
         PassFamily::Fan,
         PassFamily::Pivot,
+        PassFamily::Graze,
     ];
 
     /// The name used in configs and records.
@@ -53,6 +57,7 @@ impl PassFamily {
             PassFamily::AboveChord => "above-chord",
             PassFamily::Fan => "fan",
             PassFamily::Pivot => "pivot",
+            PassFamily::Graze => "graze",
         }
     }
 }
@@ -75,17 +80,22 @@ pub enum Fallback {
     EndTraces,
     /// Inside tracing: a trace whose tip lifted off at once is tried again with the probe tilted.
     TiltedRetry,
+    /// Inside tracing: a first trace whose probe's side met the surface at once (the probe lay
+    /// along a wall) is tried again from the same point with the joint moving nearly along the
+    /// probe, turned `trace.hug_rad` away from the side the tip is pressed to.
+    WallHug,
 }
 
 impl Fallback {
     /// Every fallback, in the default order.
-    pub const ALL: [Fallback; 6] = [
+    pub const ALL: [Fallback; 7] = [
         Fallback::Reinsert,
         Fallback::FeltGraze,
         Fallback::GrazedTouch,
         Fallback::SideSplit,
         Fallback::EndTraces,
         Fallback::TiltedRetry,
+        Fallback::WallHug,
     ];
 
     /// The name used in configs and records.
@@ -97,6 +107,7 @@ impl Fallback {
             Fallback::SideSplit => "side-split",
             Fallback::EndTraces => "end-traces",
             Fallback::TiltedRetry => "tilted-retry",
+            Fallback::WallHug => "wall-hug",
         }
     }
 }
@@ -159,6 +170,9 @@ pub struct PassLinesConfig {
     pub pivot_max_rad: f64,
     /// `pivot`: the steepest lines pass this many `eps` inside the lid's ends.
     pub pivot_lid_inset_eps: f64,
+    /// `graze`: how far the lines pass an area's end, on the area's side, in `eps` (they start
+    /// `pivot_lid_inset_eps` inside a lid end).
+    pub graze_offsets_eps: Vec<f64>,
 }
 
 impl Default for PassLinesConfig {
@@ -177,6 +191,7 @@ impl Default for PassLinesConfig {
             pivot_steps: vec![1.0, 2.0, 3.0, 5.0, 8.0, 13.0],
             pivot_max_rad: 0.5,
             pivot_lid_inset_eps: 0.25,
+            graze_offsets_eps: vec![0.5, 1.0],
         }
     }
 }
@@ -201,6 +216,9 @@ pub struct TraceConfig {
     pub max_continuations: usize,
     /// `end-traces`: turns of an end's posture line about its contact, radians.
     pub end_trace_turns_rad: Vec<f64>,
+    /// `wall-hug`: the joint's direction off the probe's line, away from the pressed side,
+    /// radians (0 < hug < `lean_rad`).
+    pub hug_rad: f64,
 }
 
 impl Default for TraceConfig {
@@ -214,6 +232,7 @@ impl Default for TraceConfig {
             max_travel_factor: 3.0,
             max_continuations: 50,
             end_trace_turns_rad: vec![0.0, 0.05, 0.1],
+            hug_rad: 0.1,
         }
     }
 }
@@ -360,6 +379,13 @@ impl PlannerConfig {
                 return field(name, "must be a finite number > 0", v.to_string());
             }
         }
+        if !(self.trace.hug_rad > 0.0 && self.trace.hug_rad < self.lean_rad) {
+            return field(
+                "trace.hug_rad",
+                "is outside 0 < hug_rad < lean_rad",
+                self.trace.hug_rad.to_string(),
+            );
+        }
         if !(0.0..1.0).contains(&self.lines.min_dive) {
             return field(
                 "lines.min_dive",
@@ -385,6 +411,18 @@ impl PlannerConfig {
             if let Some(v) = list.iter().find(|v| !(0.0..=1.0).contains(*v)) {
                 return field(name, "holds a fraction outside 0..=1", v.to_string());
             }
+        }
+        if let Some(v) = self
+            .lines
+            .graze_offsets_eps
+            .iter()
+            .find(|v| !(v.is_finite() && **v > 0.0))
+        {
+            return field(
+                "lines.graze_offsets_eps",
+                "holds an offset that is not a finite number > 0",
+                v.to_string(),
+            );
         }
         if self.max_primitives == 0 || self.max_areas == 0 {
             return field(

@@ -45,6 +45,11 @@ pub struct PlannerCounters {
     pub known_closures: u64,
     /// Tracing motions tried again with the probe tilted after the tip lifted off at once.
     pub tilted_retries: u64,
+    /// Wall-hugging retries after a side contact at once.
+    pub wall_hugs: u64,
+    /// Pass lines not flown because the sensed contour answers them (they meet traced surface
+    /// before the area's chord).
+    pub answered_lines: u64,
     /// Tracing motions from an end of an area that no pass reached, before a `W3` verdict.
     pub end_traces: u64,
     /// Pass lines and re-approaches whose motions did not happen as commanded (a free move that

@@ -196,6 +196,28 @@ pub fn clear_span(
     best
 }
 
+/// Whether the line from `start` along `dir` meets traced surface (`w1`, on the probe's axis)
+/// more than `margin_m` before it crosses `chord`: an insertion along it stops on known surface
+/// short of the chord, so no contact it can make counts as beyond the chord. `true` also when it
+/// never crosses the chord but meets `w1`.
+pub fn blocked_before(
+    start: Vec2,
+    dir: Vec2,
+    chord: Segment,
+    w1: &[Vec<Vec2>],
+    margin_m: f64,
+) -> bool {
+    let hit = w1
+        .iter()
+        .flat_map(|l| l.windows(2).map(|w| Segment::new(w[0], w[1])))
+        .filter_map(|e| e.ray_hit(start, dir, 0.0))
+        .fold(f64::INFINITY, f64::min);
+    hit.is_finite()
+        && chord
+            .ray_hit(start, dir, 0.0)
+            .is_none_or(|at| hit < at - margin_m)
+}
+
 /// What [`clear_span`] keeps clear of.
 #[derive(Debug, Clone, Copy)]
 pub struct KnownEdges<'a> {
@@ -205,6 +227,48 @@ pub struct KnownEdges<'a> {
     pub points: &'a [Vec2],
     /// Chords.
     pub chords: &'a [Segment],
+}
+
+#[cfg(test)]
+mod blocked_before_tests {
+    use super::*;
+
+    fn v(x: f64, y: f64) -> Vec2 {
+        Vec2::new(x, y)
+    }
+
+    #[test]
+    fn a_line_is_answered_when_traced_surface_stands_before_the_chord() {
+        let chord = Segment::new(v(-0.05, -0.1), v(0.05, -0.1));
+        let down = v(0.0, -1.0);
+        // A traced ledge at y = -0.05 under x in [-0.02, 0.02].
+        let w1 = vec![vec![v(-0.02, -0.05), v(0.0, -0.05), v(0.02, -0.05)]];
+        assert!(blocked_before(v(0.0, 0.0), down, chord, &w1, 0.001));
+        // Beside the ledge the line reaches the chord.
+        assert!(!blocked_before(v(0.03, 0.0), down, chord, &w1, 0.001));
+        // Traced surface at the chord itself (within the margin) does not answer the line.
+        let at = vec![vec![v(-0.01, -0.0995), v(0.01, -0.0995)]];
+        assert!(!blocked_before(v(0.0, 0.0), down, chord, &at, 0.001));
+        // A line that misses the chord but meets the ledge is answered; one meeting nothing is not.
+        let shallow = v(1.0, -0.5).normalize();
+        assert!(chord.ray_hit(v(-0.1, 0.0), shallow, 0.0).is_none());
+        assert!(blocked_before(v(-0.1, 0.0), shallow, chord, &w1, 0.001));
+        assert!(!blocked_before(
+            v(0.1, 0.0),
+            v(0.6, -0.8),
+            chord,
+            &w1,
+            0.001
+        ));
+        // Lone points (a split) are not surface a line can be stopped by.
+        assert!(!blocked_before(
+            v(0.0, 0.0),
+            down,
+            chord,
+            &[vec![v(0.0, -0.05)]],
+            0.001
+        ));
+    }
 }
 
 #[cfg(test)]

@@ -97,6 +97,20 @@ fn choice(v: Vec2, t: Vec2) -> TraceChoice {
     }
 }
 
+/// The wall-hugging variant of a pulling choice made at probe direction `t`: the same torque
+/// and destination, the joint moving `hug` radians off `-t` away from the side the torque
+/// presses the tip to, so that a probe lying along a wall pulls its tip up the wall without its
+/// side or joint closing on it.
+pub fn hugging(choice: TraceChoice, t: Vec2, hug: f64) -> TraceChoice {
+    let t = t.normalize();
+    // A counter-clockwise torque turns the tip towards `(-t.y, t.x)`.
+    let press = Vec2::new(-t.y, t.x) * choice.torque_sign;
+    TraceChoice {
+        v: -t * hug.cos() - press * hug.sin(),
+        ..choice
+    }
+}
+
 /// The pushing twin of a pulling choice made at probe direction `t`: the posture to come back to
 /// the point with (`t` turned `lean` towards the side `choice` heads for, so the tip leads) and
 /// the motion from it (`v` at `lean` from that posture's `+t` on the same side, so `v·t > 0`;
@@ -180,6 +194,28 @@ mod tests {
         let turn = |p: Vec2, sgn: f64| v2(-p.y, p.x) * sgn;
         assert!(turn(pb, push_b.torque_sign).y < 0.0);
         assert!(turn(pa, push_a.torque_sign).y < 0.0);
+    }
+
+    #[test]
+    fn hugging_keeps_the_torque_and_pulls_nearly_along_the_probe_away_from_the_pressed_side() {
+        // Probe straight down; towards B the pulling motion goes up-right and presses the tip
+        // to the right (counter-clockwise torque).
+        let t = v2(0.0, -1.0);
+        let (to_b, to_a) = pulling_directions(t, std::f64::consts::FRAC_PI_4);
+        let hug = 0.1;
+        let hb = hugging(to_b, t, hug);
+        let ha = hugging(to_a, t, hug);
+        assert_eq!(
+            (hb.torque_sign, hb.dest, ha.torque_sign, ha.dest),
+            (to_b.torque_sign, to_b.dest, to_a.torque_sign, to_a.dest)
+        );
+        // It pulls, `hug` off the probe's line ...
+        assert!((hb.v.dot(&-t) - hug.cos()).abs() < 1e-12);
+        assert!((hb.v.norm() - 1.0).abs() < 1e-12);
+        // ... leaning the joint away from the side the tip is pressed to (left for B, right
+        // for A), where `pulling_directions` moves it towards that side.
+        assert!(hb.v.x < 0.0 && to_b.v.x > 0.0);
+        assert!(ha.v.x > 0.0 && to_a.v.x < 0.0);
     }
 
     #[test]

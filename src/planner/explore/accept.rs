@@ -2,8 +2,9 @@
 //! area's own contour, for pass contacts and for the jumps of a trace.
 
 use super::super::area::Area;
+use super::super::regions::{GRegion, g_region};
 use super::passes::{Acceptance, PassLine};
-use crate::geometry::{Vec2, cross};
+use crate::geometry::{Segment, Vec2, cross, point_in_polygon};
 
 /// The lengths the rules are measured in.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -58,6 +59,37 @@ impl Scale {
         along > 0.0 && along < len && !self.same(p, area.a) && !self.same(p, area.b)
     }
 
+    /// Whether `p` lies in the area's `G` (Definition 1: between the postures that found its
+    /// ends), within `eps` of it, or across the chord from both postures' joints. The contour between the ends cannot cross those probes, so
+    /// where it bulges over its chord it stays inside `G`; a point outside is another stretch of
+    /// surface that a line aimed between the ends met first. (The tolerance is `eps`, not
+    /// `same_m`: sensed points lie on the probe's axis, a radius off the surface on the side the
+    /// probe came from, so points of one straight wall found from two sides differ by up to a
+    /// diameter, and a chord along that wall is an edge of `G`.)
+    pub fn in_g(&self, area: &Area, p: Vec2) -> bool {
+        let near = |poly: &[Vec2]| {
+            point_in_polygon(poly, p)
+                || (0..poly.len()).any(|i| {
+                    Segment::new(poly[i], poly[(i + 1) % poly.len()]).distance_to(p) < self.eps
+                })
+        };
+        // The joints' side of the chord is the side the probes came from, whatever the area's
+        // orientation says: a point across the chord from both is beyond it.
+        let d = area.b - area.a;
+        let side = |q: Vec2| cross(d, q - area.a);
+        if let (Some(pa), Some(pb)) = (area.posture_a, area.posture_b) {
+            let s = side(p);
+            if s * side(pa.joint) < 0.0 && s * side(pb.joint) < 0.0 {
+                return true;
+            }
+        }
+        match g_region(area) {
+            GRegion::Lid | GRegion::Segment => true,
+            GRegion::Polygon(poly) => near(&poly),
+            GRegion::TwoTriangles { apex, upper } => near(&[apex, area.a, area.b]) || near(&upper),
+        }
+    }
+
     /// Whether `p` lies on the chord's own line past one of its ends (within `same_m` of the
     /// line, farther than `same_m` beyond the end): the surface the chord lies along, continuing
     /// past that end, not the area's contour between the ends.
@@ -69,13 +101,22 @@ impl Scale {
         off < self.same_m && (along < -self.same_m || along > len + self.same_m)
     }
 
+    /// Whether `p` is one of the lid's ends: a known point of the contour that no area below the
+    /// lid holds as new (a pass aimed past an end meets the corner there first).
+    pub fn at_a_lid_end(&self, lid: Segment, p: Vec2) -> bool {
+        self.same(p, lid.a) || self.same(p, lid.b)
+    }
+
     /// Whether a tip contact found by `line` enters the area: a new point, met beyond the chord
-    /// (or, for Theorem 1's lines, between its ends), and not on the chord's line past an end.
+    /// (or, for Theorem 1's lines, between its ends and inside `G`), and not on the chord's line
+    /// past an end.
     pub fn accepts(&self, area: &Area, line: &PassLine, p: Vec2) -> bool {
         self.clear_of_ends(area, p)
             && !self.past_an_end_on_the_line(area, p)
             && (self.crossed_chord(area, line, p)
-                || (line.accept == Acceptance::BetweenEnds && self.between_ends(area, p)))
+                || (line.accept == Acceptance::BetweenEnds
+                    && self.between_ends(area, p)
+                    && self.in_g(area, p)))
     }
 
     /// Whether a side contact met on `line` is a point of the area's contour.
@@ -169,6 +210,45 @@ mod tests {
         assert!(SCALE.accepts(&a, &line, v2(0.053, -0.03)));
         // On the line between the ends is not past an end.
         assert!(!SCALE.past_an_end_on_the_line(&a, v2(0.02, -0.02)));
+    }
+
+    #[test]
+    fn a_contact_between_the_ends_counts_only_inside_g() {
+        use super::super::super::area::Posture;
+        // The ends were found by probes leaning in from above: G narrows upwards.
+        let a = Area {
+            posture_a: Some(Posture::new(v2(-0.02, 0.1), v2(-0.05, -0.02))),
+            posture_b: Some(Posture::new(v2(0.02, 0.1), v2(0.05, -0.02))),
+            ..area()
+        };
+        let t1 = down_at(0.045, Acceptance::BetweenEnds);
+        // A bulge over the chord, between the probes: counts.
+        assert!(SCALE.in_g(&a, v2(0.03, -0.005)));
+        assert!(SCALE.accepts(&a, &t1, v2(0.03, -0.005)));
+        // Between the ends but outside the probes: another surface met first.
+        assert!(SCALE.between_ends(&a, v2(0.045, 0.05)));
+        assert!(!SCALE.in_g(&a, v2(0.045, 0.05)));
+        assert!(!SCALE.accepts(&a, &t1, v2(0.045, 0.05)));
+        // Across the chord from both joints is beyond it, whatever the area's orientation.
+        let flipped = Area {
+            a: a.b,
+            b: a.a,
+            posture_a: a.posture_b,
+            posture_b: a.posture_a,
+        };
+        assert!(SCALE.in_g(&flipped, v2(0.045, -0.05)));
+        // Near G's edge (within eps) still counts; a lid's own area has no G to leave.
+        assert!(SCALE.in_g(&a, v2(0.0505, -0.015)));
+        assert!(SCALE.in_g(&area(), v2(0.045, 0.05)));
+    }
+
+    #[test]
+    fn a_lid_end_is_never_new() {
+        let lid = Segment::new(v2(-0.1, 0.0), v2(0.1, 0.0));
+        assert!(SCALE.at_a_lid_end(lid, v2(0.1, 0.0)));
+        assert!(SCALE.at_a_lid_end(lid, v2(-0.1005, -0.0004)));
+        assert!(!SCALE.at_a_lid_end(lid, v2(0.1, -0.002)));
+        assert!(!SCALE.at_a_lid_end(lid, v2(0.0, 0.0)));
     }
 
     #[test]

@@ -6,7 +6,7 @@ use super::super::area::{Area, Posture};
 use super::super::config::{Fallback, PlannerConfig, TracingLaw};
 use super::super::exploration::Case;
 use super::accept::Scale;
-use crate::geometry::Vec2;
+use crate::geometry::{Segment, Vec2, cross};
 use crate::probe::{Face, Sensors, TraceControl};
 
 /// Which tracing motion of a leg this is.
@@ -16,6 +16,8 @@ pub(super) enum Leg {
     First,
     /// The retry with the probe tilted along the pulling direction, after a lift-off at once.
     Tilted,
+    /// The retry with the joint moving nearly along the probe, after a side contact at once.
+    Hugged,
     /// The `n`-th continuation after a Case 2-1 jump.
     Continued(usize),
     /// From an end of an area no pass reached, towards the other end.
@@ -35,6 +37,9 @@ pub(super) enum TraceStop {
     Lost,
     /// The motion would turn into pushing (`v·t > 0`).
     Pushing,
+    /// The end joint left the lid's column below the lid's line (it would go in under an
+    /// overhang, where no free move brings the probe back out).
+    LeftColumn,
 }
 
 /// What a trace sensed.
@@ -49,6 +54,9 @@ pub(super) struct Traced {
     pub last: Posture,
     /// Why it stopped.
     pub stop: TraceStop,
+    /// It stopped on a jump to one of the lid's ends (a known point, outside every area): at
+    /// once, the probe lay along a wall under that end.
+    pub jump_at_lid_end: bool,
 }
 
 impl Traced {
@@ -74,13 +82,27 @@ pub(super) struct TraceWatch {
     missing: usize,
     /// The latest tip contact on the probe's surface.
     surface_now: Option<Vec2>,
+    /// The lid the area lies under: the end joint stays in its column.
+    lid: Segment,
+    /// Two points closer than this are the same point, metres.
+    same_m: f64,
     traced: Traced,
 }
 
 impl TraceWatch {
-    /// A watch for a trace from `start` along `v` towards `fin` (`fin.contact` is `P_fin`).
-    pub fn new(start: Posture, v: Vec2, fin: Posture, cfg: &PlannerConfig, eps: f64) -> TraceWatch {
+    /// A watch for a trace from `start` along `v` towards `fin` (`fin.contact` is `P_fin`) in an
+    /// area under `lid`.
+    pub fn new(
+        start: Posture,
+        v: Vec2,
+        fin: Posture,
+        lid: Segment,
+        cfg: &PlannerConfig,
+        eps: f64,
+    ) -> TraceWatch {
         TraceWatch {
+            lid,
+            same_m: cfg.same_point_eps_frac * eps,
             fin: fin.contact,
             fin_surface: fin.surface,
             v,
@@ -96,6 +118,7 @@ impl TraceWatch {
                 surface: start.surface.into_iter().collect(),
                 last: start,
                 stop: TraceStop::Ended,
+                jump_at_lid_end: false,
             },
         }
     }
@@ -118,6 +141,9 @@ impl TraceWatch {
         if self.stop_pushing && self.v.dot(&s.probe_dir) > 0.0 {
             return stop(self, TraceStop::Pushing);
         }
+        if !in_column(self.lid, s.joint_pos) {
+            return stop(self, TraceStop::LeftColumn);
+        }
         let side = s.contacts.iter().find(|c| c.face != Face::Tip);
         let surface_now = self.surface_now;
         let posture = |contact| Posture {
@@ -139,8 +165,8 @@ impl TraceWatch {
                 self.traced.last = posture(tip);
                 TraceControl::Continue
             }
-            (Some(tip), None) => stop(self, TraceStop::Jumped(posture(tip))),
-            (_, Some(c)) => stop(self, TraceStop::Jumped(Posture::sensed(s, c))),
+            (Some(tip), None) => self.jumped(posture(tip)),
+            (_, Some(c)) => self.jumped(Posture::sensed(s, c)),
             (None, None) => {
                 self.missing += 1;
                 // A brief loss is noise; a lasting one means the probe left into free space.
@@ -153,6 +179,16 @@ impl TraceWatch {
         }
     }
 
+    /// Stop on a jump to `p`, noting whether it landed at a lid end.
+    fn jumped(&mut self, p: Posture) -> TraceControl {
+        let at = p.surface.unwrap_or(p.contact);
+        self.traced.jump_at_lid_end = [self.lid.a, self.lid.b]
+            .iter()
+            .any(|&e| (at - e).norm() < self.same_m);
+        self.traced.stop = TraceStop::Jumped(p);
+        TraceControl::Stop
+    }
+
     /// What was traced; a reached `P_fin` ends the line.
     pub fn finish(mut self) -> Traced {
         if self.traced.stop == TraceStop::Reached {
@@ -163,15 +199,26 @@ impl TraceWatch {
     }
 }
 
-/// The paper's case for how a trace in `area` ended.
-pub(super) fn classify(stop: TraceStop, area: &Area, scale: &Scale) -> Case {
-    match stop {
+/// Whether `joint` is above `lid`'s line or, below it, between the normals at its ends.
+pub(super) fn in_column(lid: Segment, joint: Vec2) -> bool {
+    let d = lid.b - lid.a;
+    let len = d.norm();
+    let along = (joint - lid.a).dot(&d) / len;
+    cross(d, joint - lid.a) >= 0.0 || (0.0..=len).contains(&along)
+}
+
+/// The paper's case for how a trace in `area` ended. A jump to a lid end lands outside: that
+/// point is known, and no area holds it.
+pub(super) fn classify(traced: &Traced, area: &Area, scale: &Scale) -> Case {
+    match traced.stop {
         TraceStop::Reached => Case::Reached,
-        TraceStop::Jumped(p) if scale.inside(area, p.contact) => Case::JumpInside,
+        TraceStop::Jumped(p) if !traced.jump_at_lid_end && scale.inside(area, p.contact) => {
+            Case::JumpInside
+        }
         TraceStop::Jumped(_) => Case::JumpOutside,
         TraceStop::Lost => Case::LeftFree,
         TraceStop::Pushing => Case::Pushing,
-        TraceStop::Ended => Case::Stalled,
+        TraceStop::Ended | TraceStop::LeftColumn => Case::Stalled,
     }
 }
 
@@ -184,6 +231,8 @@ pub(super) enum FollowUp {
     Continue,
     /// Come back with the probe tilted along the pulling direction and trace again.
     TiltedRetry,
+    /// Come back to the point as the probe stood and trace again hugging the wall.
+    WallHug,
     /// Register `(here, P_fin)`: the rest of the way stays unknown.
     RegisterRest,
 }
@@ -199,6 +248,15 @@ pub(super) fn follow_up(case: Case, leg: Leg, traced: &Traced, cfg: &PlannerConf
             if leg == Leg::First && traced.lifted_at_once() && cfg.uses(Fallback::TiltedRetry) =>
         {
             FollowUp::TiltedRetry
+        }
+        Case::JumpOutside
+            if leg == Leg::First
+                && traced.lifted_at_once()
+                && traced.jump_at_lid_end
+                && cfg.tracing_law == TracingLaw::Pulling
+                && cfg.uses(Fallback::WallHug) =>
+        {
+            FollowUp::WallHug
         }
         Case::JumpOutside | Case::LeftFree | Case::Pushing | Case::Stalled => {
             FollowUp::RegisterRest
@@ -246,6 +304,11 @@ mod tests {
         Posture::new(v2(-0.05, 0.1), v2(-0.05, -0.1))
     }
 
+    /// The lid above the tests' area.
+    fn lid() -> Segment {
+        Segment::new(v2(-0.2, 0.0), v2(0.2, 0.0))
+    }
+
     /// The area under a level chord at y = -0.1 from x = -0.05 to 0.05 (solid below).
     fn area() -> Area {
         Area::lid(v2(-0.05, -0.1), v2(0.05, -0.1))
@@ -255,7 +318,7 @@ mod tests {
     fn watch() -> TraceWatch {
         let start = Posture::new(v2(0.0, 0.0), v2(0.0, -0.12));
         let v = v2(-1.0, 1.0).normalize();
-        TraceWatch::new(start, v, fin(), &PlannerConfig::default(), EPS)
+        TraceWatch::new(start, v, fin(), lid(), &PlannerConfig::default(), EPS)
     }
 
     /// Run a watch over samples; return what it traced and how many samples it read.
@@ -282,7 +345,7 @@ mod tests {
         let (t, _) = run(watch(), &samples);
         assert_eq!(t.stop, TraceStop::Reached);
         assert_eq!(*t.line.last().unwrap(), v2(-0.05, -0.1));
-        assert_eq!(classify(t.stop, &area(), &scale()), Case::Reached);
+        assert_eq!(classify(&t, &area(), &scale()), Case::Reached);
         assert_eq!(
             follow_up(Case::Reached, Leg::First, &t, &PlannerConfig::default()),
             FollowUp::Done
@@ -297,7 +360,7 @@ mod tests {
         let (t, n) = run(watch(), &s);
         assert_eq!(n, 6);
         assert!(matches!(t.stop, TraceStop::Jumped(_)));
-        assert_eq!(classify(t.stop, &area(), &scale()), Case::JumpInside);
+        assert_eq!(classify(&t, &area(), &scale()), Case::JumpInside);
         assert_eq!(
             follow_up(Case::JumpInside, Leg::First, &t, &PlannerConfig::default()),
             FollowUp::Continue
@@ -306,7 +369,7 @@ mod tests {
         let mut s: Vec<Sensors> = (0..5).map(|i| tip_at(-0.001 * i as f64, -0.12)).collect();
         s.push(sample(v2(-0.005, 0.0), &[(0.05, Face::Left)]));
         let (t, _) = run(watch(), &s);
-        assert_eq!(classify(t.stop, &area(), &scale()), Case::JumpOutside);
+        assert_eq!(classify(&t, &area(), &scale()), Case::JumpOutside);
     }
 
     #[test]
@@ -322,7 +385,7 @@ mod tests {
         let s: Vec<Sensors> = std::iter::repeat_n(lost, 30).collect();
         let (t, n) = run(watch(), &s);
         assert_eq!((t.stop, n), (TraceStop::Lost, 21));
-        assert_eq!(classify(t.stop, &area(), &scale()), Case::LeftFree);
+        assert_eq!(classify(&t, &area(), &scale()), Case::LeftFree);
         assert!(t.lifted_at_once());
         let cfg = PlannerConfig::default();
         assert_eq!(
@@ -348,14 +411,14 @@ mod tests {
         s.probe_dir = v2(-1.0, 0.2).normalize();
         let (t, n) = run(watch(), &[s]);
         assert_eq!((t.stop, n), (TraceStop::Pushing, 1));
-        assert_eq!(classify(t.stop, &area(), &scale()), Case::Pushing);
+        assert_eq!(classify(&t, &area(), &scale()), Case::Pushing);
         // Under the pushing law the same sample goes on.
         let cfg = PlannerConfig {
             tracing_law: TracingLaw::Pushing,
             ..PlannerConfig::default()
         };
         let start = Posture::new(v2(0.0, 0.0), v2(0.0, -0.12));
-        let w = TraceWatch::new(start, v2(-1.0, 1.0).normalize(), fin(), &cfg, EPS);
+        let w = TraceWatch::new(start, v2(-1.0, 1.0).normalize(), fin(), lid(), &cfg, EPS);
         // (The same tip point, the probe now leaning along the motion.)
         let mut s = tip_at(0.0, -0.12);
         s.probe_dir = v2(-1.0, -0.2).normalize();
@@ -366,6 +429,76 @@ mod tests {
     }
 
     #[test]
+    fn the_joint_stays_in_the_lids_column() {
+        let lid = lid();
+        assert!(
+            in_column(lid, v2(0.3, 0.01)),
+            "anywhere above the lid's line"
+        );
+        assert!(in_column(lid, v2(0.05, -0.05)));
+        assert!(!in_column(lid, v2(0.21, -0.01)), "below, beyond an end");
+        assert!(!in_column(lid, v2(-0.21, -0.2)));
+        // A trace whose joint goes in under the shoulder stops there (Case 4).
+        let mut s = tip_at(-0.001, -0.12);
+        s.joint_pos = v2(-0.201, -0.001);
+        let (t, n) = run(watch(), &[tip_at(0.0, -0.12), s]);
+        assert_eq!((t.stop, n), (TraceStop::LeftColumn, 2));
+        assert_eq!(classify(&t, &area(), &scale()), Case::Stalled);
+    }
+
+    #[test]
+    fn a_jump_to_a_lid_end_is_outside_every_area() {
+        // An area whose contour lies above its chord (its free side below): the lid's end at
+        // (0, 0) is beyond its chord, between its ends.
+        let over = Area::lid(v2(0.05, -0.1), v2(-0.05, -0.1));
+        let start = Posture::new(v2(0.0, 0.1), v2(0.0, -0.05));
+        let jump = Posture::new(v2(0.0, 0.1), v2(0.0, 0.0));
+        let traced = |at_end| Traced {
+            line: vec![start.contact],
+            surface: vec![],
+            last: start,
+            stop: TraceStop::Jumped(jump),
+            jump_at_lid_end: at_end,
+        };
+        assert_eq!(classify(&traced(false), &over, &scale()), Case::JumpInside);
+        assert_eq!(classify(&traced(true), &over, &scale()), Case::JumpOutside);
+    }
+
+    #[test]
+    fn a_side_contact_at_once_at_a_lid_end_is_retried_hugging_the_wall() {
+        let cfg = PlannerConfig::default();
+        // The probe's side meets the lid's end at once: the wall-hug retry.
+        let s = sample(v2(0.0, 0.0), &[(0.0, Face::Left)]);
+        let mut at_end = s.clone();
+        at_end.joint_pos = v2(-0.2, 0.0);
+        let (t, _) = run(watch(), &[at_end.clone()]);
+        assert!(t.lifted_at_once() && t.jump_at_lid_end);
+        assert_eq!(classify(&t, &area(), &scale()), Case::JumpOutside);
+        assert_eq!(
+            follow_up(Case::JumpOutside, Leg::First, &t, &cfg),
+            FollowUp::WallHug
+        );
+        assert_eq!(
+            follow_up(Case::JumpOutside, Leg::Hugged, &t, &cfg),
+            FollowUp::RegisterRest
+        );
+        // Elsewhere, or after tracing something, the rest is registered as before.
+        let (t, _) = run(watch(), &[s]);
+        assert!(t.lifted_at_once() && !t.jump_at_lid_end);
+        assert_eq!(
+            follow_up(Case::JumpOutside, Leg::First, &t, &cfg),
+            FollowUp::RegisterRest
+        );
+        let mut off = cfg.clone();
+        off.fallbacks.retain(|&f| f != Fallback::WallHug);
+        let (t, _) = run(watch(), &[at_end]);
+        assert_eq!(
+            follow_up(Case::JumpOutside, Leg::First, &t, &off),
+            FollowUp::RegisterRest
+        );
+    }
+
+    #[test]
     fn case_4_a_motion_that_ended_by_itself() {
         let s: Vec<Sensors> = (0..5).map(|i| tip_at(-0.001 * i as f64, -0.12)).collect();
         let (t, _) = run(watch(), &s);
@@ -373,7 +506,7 @@ mod tests {
         assert_eq!(t.last.contact, v2(-0.004, -0.12));
         // Points are kept a quarter eps apart: five samples 1 mm apart are five points.
         assert_eq!(t.line.len(), 5);
-        assert_eq!(classify(t.stop, &area(), &scale()), Case::Stalled);
+        assert_eq!(classify(&t, &area(), &scale()), Case::Stalled);
         assert_eq!(
             follow_up(Case::Stalled, Leg::First, &t, &PlannerConfig::default()),
             FollowUp::RegisterRest

@@ -2,11 +2,12 @@
 //! finds a new point of the area. Each pass returns an outcome value; nothing is left behind in
 //! the loop's state.
 
-use super::super::area::Posture;
+use super::super::area::{Area, Posture};
 use super::super::config::{Fallback, PassFamily};
+use super::super::known;
 use super::Run;
 use super::motion::lid_up;
-use super::passes::{LineContext, PassLine, candidate_lines};
+use super::passes::{Acceptance, LineContext, PassLine, candidate_lines};
 use crate::geometry::{Segment, angle_of};
 use crate::probe::Probe as _;
 use crate::probe::{Face, Insertion, MotionEnd};
@@ -48,7 +49,24 @@ impl Run<'_> {
         let area = ctx.area;
         let mut found = EntryResult::default();
         for line in candidate_lines(&self.cfg.passes, ctx) {
-            let (outcome, rescued) = self.pass(ctx.lid, &line);
+            if self.answered(area, &line) {
+                // The sensed contour already says where this insertion would stop: a line
+                // answered, evidence as good as one flown.
+                self.out.counters.answered_lines += 1;
+                self.evidence.record(None);
+                continue;
+            }
+            let (outcome, rescued) = match self.pass(ctx.lid, &line) {
+                // A lid end is known: a contact there is nothing new, whatever the line.
+                (PassOutcome::Tip(p) | PassOutcome::Grazed(p) | PassOutcome::Side(p), _)
+                    if self
+                        .scale
+                        .at_a_lid_end(ctx.lid, p.surface.unwrap_or(p.contact)) =>
+                {
+                    (PassOutcome::Miss, None)
+                }
+                o => o,
+            };
             match outcome {
                 PassOutcome::Tip(p) if self.scale.accepts(area, &line, p.contact) => {
                     found.first = Some((p, line.family, rescued));
@@ -73,6 +91,19 @@ impl Run<'_> {
         found
     }
 
+    /// Whether `line` is one whose outcome the sensed contour already gives (a line whose contact
+    /// counts only beyond the chord and that meets traced surface before it).
+    fn answered(&self, area: &Area, line: &PassLine) -> bool {
+        line.accept == Acceptance::BeyondChord
+            && known::blocked_before(
+                line.on_lid,
+                line.direction(),
+                Segment::new(area.a, area.b),
+                &self.w1_axis,
+                self.scale.chord_tol_m + self.scale.same_m,
+            )
+    }
+
     /// One pass: move above the lid on the line and insert (again, if the touch did not last
     /// and `reinsert` is on; then feel for the face, if `felt-graze` is on). Also which of
     /// those fallbacks made the outcome, if one did.
@@ -88,7 +119,10 @@ impl Run<'_> {
         // Start with the tip `approach_clearance_m` above the lid's line.
         let joint = line.on_lid - dir * (l + self.cfg.approach_clearance_m / dive);
         if let Err(end) = self.go_to(lid, joint, angle_of(dir)) {
-            return (self.failed_or_side(end), None);
+            // The pass never started: what the probe touches is where the free move stopped
+            // (often where the last motion left it), not a point of this line.
+            self.evidence.record(Some(end));
+            return (PassOutcome::MotionFailed(end), None);
         }
         // Fly fast where the tip keeps `slow_zone_m` clear of all it knows of.
         let s = self.probe.sensors();

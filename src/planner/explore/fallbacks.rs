@@ -34,7 +34,10 @@ impl Run<'_> {
     ) -> Rescue {
         match f {
             // Reinsert and the tilted retry act inside the motions they rescue.
-            Fallback::Reinsert | Fallback::FeltGraze | Fallback::TiltedRetry => Rescue::Nothing,
+            Fallback::Reinsert
+            | Fallback::FeltGraze
+            | Fallback::TiltedRetry
+            | Fallback::WallHug => Rescue::Nothing,
             Fallback::GrazedTouch => {
                 // A lid's own area has no postures to trace from. On a face every line meets at
                 // a grazing angle, a pass touches but cannot hold: the tracing torque can hold

@@ -146,6 +146,10 @@ pub fn lines(family: PassFamily, ctx: &LineContext) -> Vec<PassLine> {
                     .map(move |&g| line(lid.at(f), ctx.on_ab(g), Acceptance::BeyondChord))
             })
             .collect(),
+        PassFamily::Graze => graze_lines(ctx)
+            .into_iter()
+            .map(|(o, a)| line(o, a, Acceptance::BeyondChord))
+            .collect(),
         PassFamily::Pivot => pivot_lines(ctx)
             .into_iter()
             .map(|(o, a)| line(o, a, Acceptance::BeyondChord))
@@ -164,6 +168,40 @@ pub fn lines(family: PassFamily, ctx: &LineContext) -> Vec<PassLine> {
 /// other) they reach past where that probe could; a sensed end lies up to a few `eps` from the
 /// corner it stands for. Lines that would cross the lid's line outside the lid (a shoulder) or
 /// dive less than `min_dive` are left out. Returned as `(point on the lid's line, aim)`.
+/// `graze`: for each end `E` of the area and each lid end (moved `pivot_lid_inset_eps` inside),
+/// the line from that lid point passing `E` at `graze_offsets_eps` on the side of the area's
+/// other end. Behind a convex corner at `E`, the line from the far lid end grazing it is the
+/// deepest any straight line from the lid reaches into the pocket; the lines through chord
+/// points (`pivot`) meet the corner itself.
+fn graze_lines(ctx: &LineContext) -> Vec<(Vec2, Vec2)> {
+    let (area, lid, eps, c) = (ctx.area, ctx.lid, ctx.eps, ctx.cfg);
+    let up = -ctx.down();
+    let height = |p: Vec2| (p - lid.a).dot(&up);
+    let mut out = Vec::new();
+    for (end, other) in [(area.a, area.b), (area.b, area.a)] {
+        for (l_end, l_other) in [(lid.a, lid.b), (lid.b, lid.a)] {
+            let from = l_end + (l_other - l_end).normalize() * (c.pivot_lid_inset_eps * eps);
+            if height(end) >= 0.0 || (end - from).norm() < 1e-9 {
+                continue;
+            }
+            let d = (end - from).normalize();
+            // The normal to the line on the side of the other end.
+            let mut n = Vec2::new(-d.y, d.x);
+            if n.dot(&(other - end)) < 0.0 {
+                n = -n;
+            }
+            for &m in &c.graze_offsets_eps {
+                let aim = end + n * (m * eps);
+                let dir = (aim - from).normalize();
+                if -dir.dot(&up) >= c.min_dive {
+                    out.push((from, aim));
+                }
+            }
+        }
+    }
+    out
+}
+
 fn pivot_lines(ctx: &LineContext) -> Vec<(Vec2, Vec2)> {
     let (area, lid, eps, c) = (ctx.area, ctx.lid, ctx.eps, ctx.cfg);
     let width = area.width();
@@ -320,6 +358,48 @@ mod tests {
         assert_eq!(l.len(), 9);
         assert!((l[0].on_lid - lid.at(0.1)).norm() < 1e-12);
         assert!((l[8].aim - (area.a + (area.b - area.a) * 0.85)).norm() < 1e-12);
+    }
+
+    #[test]
+    fn graze_lines_start_inside_the_lid_ends_and_pass_each_end_on_the_areas_side() {
+        let (area, lid, cfg) = fixture();
+        let c = ctx(&area, lid, &cfg, Entry::Theorem1(entry()));
+        let l = lines(PassFamily::Graze, &c);
+        let eps = 0.002;
+        // 2 ends x 2 lid ends x 2 offsets, none too shallow here.
+        assert_eq!(l.len(), 8);
+        for p in &l {
+            assert_eq!(p.family, PassFamily::Graze);
+            assert_eq!(p.accept, Acceptance::BeyondChord);
+            // From 0.25 eps inside an end of the lid.
+            let inset = (p.on_lid - lid.a).norm().min((p.on_lid - lid.b).norm());
+            assert!((inset - 0.25 * eps).abs() < 1e-12, "{inset}");
+            // The aim is 0.5 or 1 eps from an end of the area, across the line from the lid point
+            // to that end, on the side of the other end.
+            let (end, other) = if (p.aim - area.a).norm() < (p.aim - area.b).norm() {
+                (area.a, area.b)
+            } else {
+                (area.b, area.a)
+            };
+            let off = (p.aim - end).norm() / eps;
+            assert!(
+                (off - 0.5).abs() < 1e-9 || (off - 1.0).abs() < 1e-9,
+                "{off}"
+            );
+            let d = (end - p.on_lid).normalize();
+            assert!(
+                (p.aim - end).dot(&d).abs() < 1e-12,
+                "perpendicular to the line"
+            );
+            assert!(cross(d, p.aim - end) * cross(d, other - end) > 0.0);
+        }
+        // An area end above the lid's line gives no line.
+        let high = Area {
+            a: v2(-0.06, 0.01),
+            ..area
+        };
+        let c = ctx(&high, lid, &cfg, Entry::Theorem1(entry()));
+        assert_eq!(lines(PassFamily::Graze, &c).len(), 4);
     }
 
     #[test]

@@ -7,7 +7,7 @@ use super::super::area::{Area, Destination, Posture};
 use super::super::config::{Fallback, TracingLaw};
 use super::super::exploration::Case;
 use super::super::tracing::{
-    FinalState, TraceChoice, pulling_directions, pushing_twin, tracing_plan,
+    FinalState, TraceChoice, hugging, pulling_directions, pushing_twin, tracing_plan,
 };
 use super::Run;
 use super::cases::{FollowUp, Leg, TraceStop, TraceWatch, classify, follow_up};
@@ -102,7 +102,7 @@ impl Run<'_> {
         } else {
             Posture::new(fin_posture.joint, fin)
         };
-        let mut watch = TraceWatch::new(d, v, watched_fin, &self.cfg, self.scale.eps);
+        let mut watch = TraceWatch::new(d, v, watched_fin, lid, &self.cfg, self.scale.eps);
         let max_d = self.cfg.trace.max_travel_factor * ((area.a - area.b).norm() + self.probe_m());
         self.probe.trace(
             TraceCommand {
@@ -113,7 +113,7 @@ impl Run<'_> {
             &mut |s: &Sensors| watch.sample(s),
         );
         let traced = watch.finish();
-        let case = classify(traced.stop, area, &self.scale);
+        let case = classify(&traced, area, &self.scale);
         if leg == Leg::FromEnd
             && case != Case::Reached
             && self.scale.same(traced.last.contact, d.contact)
@@ -141,7 +141,7 @@ impl Run<'_> {
                 let s = self.probe.sensors();
                 let on_tip = s.tip().is_some() && s.contacts.iter().all(|c| c.face == Face::Tip);
                 let depth = match leg {
-                    Leg::First | Leg::Tilted | Leg::FromEnd => 0,
+                    Leg::First | Leg::Tilted | Leg::Hugged | Leg::FromEnd => 0,
                     Leg::Continued(n) => n,
                 };
                 if on_tip && depth < self.cfg.trace.max_continuations && !self.over_budget() {
@@ -173,6 +173,22 @@ impl Run<'_> {
                         self.out.counters.tilted_retries += 1;
                         self.out.found_by.fallback(Fallback::TiltedRetry);
                         self.trace_leg(area, lid, p, again, stack, Leg::Tilted);
+                        return true;
+                    }
+                }
+                self.push_area(Area::register(dest, last, fin_posture), stack);
+            }
+            FollowUp::WallHug => {
+                if !self.over_budget() {
+                    // The probe lay along the wall: its side met the surface before the tip
+                    // moved. Back to the point as it stood, then pull nearly along the probe.
+                    let t = (d.contact - d.joint).normalize();
+                    if let Some(p) = self.reapproach(lid, d, t, Line::Own, Touch::MustHold) {
+                        let t = (p.contact - p.joint).normalize();
+                        let again = hugging(choice, t, self.cfg.trace.hug_rad);
+                        self.out.counters.wall_hugs += 1;
+                        self.out.found_by.fallback(Fallback::WallHug);
+                        self.trace_leg(area, lid, p, again, stack, Leg::Hugged);
                         return true;
                     }
                 }

@@ -1,0 +1,221 @@
+//! The rules added for robustness on worlds no rule was tuned on, each on the development world
+//! that showed the need (random `mixed` seeds below 1,000,000, copied here point for point so the
+//! test does not depend on the generator): on the ideal backend, with the rule the run succeeds,
+//! and where the rule can be switched off the failure comes back without it.
+
+mod common;
+
+use pullsense::config::Config;
+use pullsense::eval::{Backend, RunOutput, RunSettings, RunStatus, run_world};
+use pullsense::planner::{Fallback, PassFamily, Reason};
+use pullsense::world::World;
+
+fn run(w: &World, config: Config) -> RunOutput {
+    run_world(
+        w,
+        &RunSettings {
+            backend: Backend::Ideal,
+            config,
+            ..Default::default()
+        },
+    )
+}
+
+fn false_w3_frac(o: &RunOutput) -> f64 {
+    let m = &o.record.metrics;
+    m.false_w3_m / m.touchable_length_m
+}
+
+/// random-mixed-100025: a narrow shaft whose walls run straight down from the lid's ends.
+fn shaft() -> World {
+    common::world_of(&[
+        [-0.146766, -0.01626],
+        [0.0, 0.0],
+        [0.0, -0.138302],
+        [-0.113195, -0.138302],
+        [-0.113195, -0.180958],
+        [0.042827, -0.180958],
+        [0.042827, 0.0],
+        [0.134275, -0.005033],
+    ])
+}
+
+#[test]
+fn wall_hug_traces_a_wall_the_probe_lies_along() {
+    // Every pass into the shaft's walls lands with the probe lying along the wall, and the first
+    // trace meets the lid's end with the probe's side at once. Without the retry the area is
+    // halved again and again until the area budget runs out.
+    let with = run(&shaft(), Config::default());
+    let r = &with.record;
+    assert_eq!(r.status, RunStatus::Complete, "{:?}", r.reason);
+    assert!(r.metrics.coverage >= 0.99, "{}", r.metrics.coverage);
+    assert!(r.found_by.fallbacks[&Fallback::WallHug] > 0);
+    let mut off = Config::default();
+    off.planner.fallbacks.retain(|&f| f != Fallback::WallHug);
+    let without = run(&shaft(), off);
+    assert_eq!(without.record.reason, Some(Reason::BudgetAreas));
+    assert!(r.areas_registered * 4 < without.record.areas_registered);
+}
+
+#[test]
+fn a_lid_end_is_never_a_new_point() {
+    // random-mixed-100571: a pit whose right lip overhangs it. A pass aimed at the bottom corner
+    // from the lid's end met that end (a known point); taken as new, the trace from it left the
+    // pit over the lip and an area spanning the right wall was claimed W3 (162 mm false).
+    let w = common::world_of(&[
+        [-0.097648, 0.0],
+        [0.0, 0.0],
+        [0.045355, -0.190198],
+        [0.053431, -0.188022],
+        [0.061507, -0.183922],
+        [0.069583, -0.180827],
+        [0.077659, -0.181575],
+        [0.085734, -0.185856],
+        [0.09381, -0.1898],
+        [0.101886, -0.188882],
+        [0.109962, -0.18185],
+        [0.118038, -0.172321],
+        [0.126114, -0.16646],
+        [0.13419, -0.168377],
+        [0.142266, -0.176868],
+        [0.150342, -0.186169],
+        [0.158418, -0.190194],
+        [0.166494, -0.186967],
+        [0.17457, -0.179814],
+        [0.182646, -0.174514],
+        [0.190722, -0.174841],
+        [0.198798, -0.180064],
+        [0.206874, -0.186198],
+        [0.21495, -0.189672],
+        [0.223026, -0.190148],
+        [0.231102, -0.190198],
+        [0.231102, -0.022322],
+        [0.207202, -0.022322],
+        [0.207202, 0.0],
+        [0.325556, -0.022811],
+    ]);
+    let o = run(&w, Config::default());
+    assert_eq!(o.record.status, RunStatus::Complete);
+    assert!(o.record.metrics.coverage >= 0.99);
+    assert!(false_w3_frac(&o) <= 0.01, "{}", false_w3_frac(&o));
+}
+
+#[test]
+fn the_end_joint_stays_in_the_lids_column_and_a_pass_that_never_started_is_no_evidence() {
+    // random-mixed-100405: a wide pit with an undercut pocket under its left lip. A trace along
+    // the floor drove the joint in under the lip, where no free move brought the probe back out;
+    // every later pass then reported the probe's side lying on the floor, and those counted as
+    // evidence for two W3 verdicts (coverage 0.50). Now the trace stops at the column's edge.
+    let w = common::world_of(&[
+        [-0.081538, 0.0],
+        [0.0, 0.0],
+        [0.0, -0.02365],
+        [-0.064306, -0.02365],
+        [-0.064306, -0.096652],
+        [-0.056276, -0.095247],
+        [-0.048246, -0.093696],
+        [-0.040215, -0.092045],
+        [-0.032185, -0.090351],
+        [-0.024155, -0.088671],
+        [-0.016125, -0.087063],
+        [-0.008095, -0.085585],
+        [-0.000065, -0.08429],
+        [0.007965, -0.083222],
+        [0.015995, -0.082419],
+        [0.024025, -0.081909],
+        [0.032056, -0.081705],
+        [0.040086, -0.081812],
+        [0.048116, -0.08222],
+        [0.056146, -0.082908],
+        [0.064176, -0.083845],
+        [0.072206, -0.084988],
+        [0.080236, -0.08629],
+        [0.088266, -0.087696],
+        [0.096296, -0.089148],
+        [0.104327, -0.090591],
+        [0.112357, -0.091967],
+        [0.120387, -0.093229],
+        [0.128417, -0.094331],
+        [0.136447, -0.095239],
+        [0.144477, -0.09593],
+        [0.152507, -0.096391],
+        [0.160537, -0.09662],
+        [0.168567, -0.09663],
+        [0.176597, -0.096441],
+        [0.184628, -0.096087],
+        [0.192658, -0.095607],
+        [0.200688, -0.095049],
+        [0.208718, -0.094465],
+        [0.216748, -0.093908],
+        [0.224778, -0.093429],
+        [0.232808, -0.093078],
+        [0.240838, -0.092898],
+        [0.248868, -0.092924],
+        [0.256899, -0.093182],
+        [0.264929, -0.093686],
+        [0.272959, -0.094441],
+        [0.280989, -0.095436],
+        [0.289019, -0.096652],
+        [0.299797, 0.0],
+        [0.447636, -0.010217],
+    ]);
+    let o = run(&w, Config::default());
+    assert_eq!(
+        o.record.status,
+        RunStatus::Complete,
+        "{:?}",
+        o.record.reason
+    );
+    assert!(
+        o.record.metrics.coverage >= 0.99,
+        "{}",
+        o.record.metrics.coverage
+    );
+    assert!(false_w3_frac(&o) <= 0.01);
+    // Below the lid's line (y = 0, from x = 0 to 0.2998) the joint ends every primitive between
+    // the normals at the lid's ends (to within the 1 mm a trace takes to stop).
+    for &(j, _) in &o.exploration.unwrap().postures {
+        assert!(j.y >= 0.0 || (-0.001..=0.3008).contains(&j.x), "{j:?}");
+    }
+}
+
+#[test]
+fn graze_lines_reach_past_a_corner_into_a_bent_slot() {
+    // random-mixed-100019: a slot bent to a blind end. The deepest lines into the bend graze the
+    // corner at its mouth from the far lid end; lines through the chord (pivot) meet the corner.
+    let w = common::world_of(&[
+        [-0.128795, 0.0],
+        [0.0, 0.0],
+        [0.014525, -0.040171],
+        [-0.032199, -0.057653],
+        [-0.020411, -0.08916],
+        [0.057474, -0.06002],
+        [0.035772, 0.0],
+        [0.121239, -0.009719],
+    ]);
+    let o = run(&w, Config::default());
+    assert_eq!(o.record.status, RunStatus::Complete);
+    assert!(false_w3_frac(&o) <= 0.02, "{}", false_w3_frac(&o));
+    assert!(o.record.found_by.passes[&PassFamily::Graze] > 0);
+    let mut off = Config::default();
+    off.planner.passes.retain(|&p| p != PassFamily::Graze);
+    let without = run(&w, off);
+    assert!(
+        false_w3_frac(&without) > 0.02,
+        "{}",
+        false_w3_frac(&without)
+    );
+}
+
+#[test]
+fn lines_the_sensed_contour_answers_are_not_flown() {
+    // A line whose contact would count only beyond an area's chord, and that meets traced
+    // surface before the chord, stops on known surface: it is not flown (and counts as evidence).
+    let mut answered = 0;
+    for name in ["fig18-complex", "stepped-pit", "undercut-pocket"] {
+        let o = run(&common::hand_made(name), Config::default());
+        assert!(o.record.succeeded(&Default::default()), "{name}");
+        answered += o.exploration.unwrap().counters.answered_lines;
+    }
+    assert!(answered > 0);
+}
