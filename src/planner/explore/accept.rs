@@ -2,6 +2,7 @@
 //! area's own contour, for pass contacts and for the jumps of a trace.
 
 use super::super::area::Area;
+use super::super::config::PlannerConfig;
 use super::super::regions::{GRegion, g_region};
 use super::passes::{Acceptance, PassLine};
 use crate::geometry::{Segment, Vec2, cross, point_in_polygon};
@@ -20,6 +21,16 @@ pub struct Scale {
 }
 
 impl Scale {
+    /// The lengths of `cfg` for a world of smoothness scale `eps`.
+    pub fn new(cfg: &PlannerConfig, eps: f64) -> Scale {
+        Scale {
+            eps,
+            same_m: cfg.same_point_eps_frac * eps,
+            chord_tol_m: cfg.motion.chord_tol_eps * eps,
+            inside_margin_m: cfg.trace.inside_margin_eps * eps,
+        }
+    }
+
     /// Whether `p` and `q` are the same point.
     pub fn same(&self, p: Vec2, q: Vec2) -> bool {
         (p - q).norm() < self.same_m

@@ -84,8 +84,8 @@ pub(super) struct TraceWatch {
     surface_now: Option<Vec2>,
     /// The lid the area lies under: the end joint stays in its column.
     lid: Segment,
-    /// Two points closer than this are the same point, metres.
-    same_m: f64,
+    /// The lengths the rules are measured in.
+    scale: Scale,
     traced: Traced,
 }
 
@@ -102,7 +102,7 @@ impl TraceWatch {
     ) -> TraceWatch {
         TraceWatch {
             lid,
-            same_m: cfg.same_point_eps_frac * eps,
+            scale: Scale::new(cfg, eps),
             fin: fin.contact,
             fin_surface: fin.surface,
             v,
@@ -181,10 +181,9 @@ impl TraceWatch {
 
     /// Stop on a jump to `p`, noting whether it landed at a lid end.
     fn jumped(&mut self, p: Posture) -> TraceControl {
-        let at = p.surface.unwrap_or(p.contact);
-        self.traced.jump_at_lid_end = [self.lid.a, self.lid.b]
-            .iter()
-            .any(|&e| (at - e).norm() < self.same_m);
+        self.traced.jump_at_lid_end = self
+            .scale
+            .at_a_lid_end(self.lid, p.surface.unwrap_or(p.contact));
         self.traced.stop = TraceStop::Jumped(p);
         TraceControl::Stop
     }

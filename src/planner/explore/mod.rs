@@ -64,12 +64,7 @@ pub fn explore(
     let mut run = Run {
         probe: Counted::new(probe),
         cfg: cfg.clone(),
-        scale: Scale {
-            eps,
-            same_m: cfg.same_point_eps_frac * eps,
-            chord_tol_m: cfg.motion.chord_tol_eps * eps,
-            inside_margin_m: cfg.trace.inside_margin_eps * eps,
-        },
+        scale: Scale::new(cfg, eps),
         out,
         seen: Vec::new(),
         evidence: Evidence::default(),
