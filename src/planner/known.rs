@@ -158,11 +158,7 @@ pub fn clear_span(
     zone_m: f64,
     known: KnownEdges<'_>,
 ) -> (f64, f64) {
-    let edges = known
-        .w1
-        .iter()
-        .flat_map(|l| l.windows(2).map(|w| Segment::new(w[0], w[1])))
-        .chain(known.chords.iter().copied());
+    let edges = segments(known.w1).chain(known.chords.iter().copied());
     let end = edges
         .filter_map(|e| e.ray_hit(tip, dir, 0.0).map(|s| s - zone_m))
         .fold(max_m, f64::min);
@@ -196,6 +192,12 @@ pub fn clear_span(
     best
 }
 
+/// The segments of sensed polylines (a lone point has none).
+fn segments(w1: &[Vec<Vec2>]) -> impl Iterator<Item = Segment> + '_ {
+    w1.iter()
+        .flat_map(|l| l.windows(2).map(|w| Segment::new(w[0], w[1])))
+}
+
 /// Whether the line from `start` along `dir` meets traced surface (`w1`, on the probe's axis)
 /// more than `margin_m` before it crosses `chord`: an insertion along it stops on known surface
 /// short of the chord, so no contact it can make counts as beyond the chord. `true` also when it
@@ -207,9 +209,7 @@ pub fn blocked_before(
     w1: &[Vec<Vec2>],
     margin_m: f64,
 ) -> bool {
-    let hit = w1
-        .iter()
-        .flat_map(|l| l.windows(2).map(|w| Segment::new(w[0], w[1])))
+    let hit = segments(w1)
         .filter_map(|e| e.ray_hit(start, dir, 0.0))
         .fold(f64::INFINITY, f64::min);
     hit.is_finite()

@@ -71,9 +71,10 @@ impl Scale {
     }
 
     /// Whether `p` lies in the area's `G` (Definition 1: between the postures that found its
-    /// ends), within `eps` of it, or across the chord from both postures' joints. The contour between the ends cannot cross those probes, so
-    /// where it bulges over its chord it stays inside `G`; a point outside is another stretch of
-    /// surface that a line aimed between the ends met first. (The tolerance is `eps`, not
+    /// ends), within `eps` of it, or across the chord from both postures' joints. The contour
+    /// between the ends cannot cross those probes, so where it bulges over its chord it stays
+    /// inside `G`; a point outside is another stretch of surface that a line aimed between the
+    /// ends met first. (The tolerance is `eps`, not
     /// `same_m`: sensed points lie on the probe's axis, a radius off the surface on the side the
     /// probe came from, so points of one straight wall found from two sides differ by up to a
     /// diameter, and a chord along that wall is an edge of `G`.)
