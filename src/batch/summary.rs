@@ -253,7 +253,7 @@ impl fmt::Display for Summary {
                 ),
             ),
             (
-                "insertion slide",
+                "axial slide",
                 format!(
                     "mean {:.2} mm  worst {:.2} mm",
                     1e3 * self.approach_slide_mean_m,

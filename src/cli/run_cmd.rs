@@ -116,7 +116,7 @@ pub fn report(out: &RunOutput) {
         r.metrics.unknown_left_m
     );
     println!(
-        "  {} insertions, {} swings, {} traces, {} escapes, {} areas; pushing slide {:.2} mm (insertions {:.2} mm), {} jams, {} stick-slip",
+        "  {} insertions, {} swings, {} traces, {} escapes, {} areas; pushing slide {:.2} mm (axial {:.2} mm), {} jams, {} stick-slip",
         r.insertions,
         r.swings,
         r.traces,

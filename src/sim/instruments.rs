@@ -6,17 +6,22 @@ use serde::{Deserialize, Serialize};
 /// What the rig measured about the motion, beyond the sensors.
 ///
 /// Definitions (evaluated every step):
-/// - `pushing_slide_m`: distance the tip contact point moved between consecutive steps that both
-///   had a tip contact, summed over the steps in which the arm pushed the probe towards its tip:
+/// - `pushing_slide_m`: distance the probe slid over the surface at its tip contact (the probe's
+///   tangential speed at the contact point, times the step), summed over the steps with a tip
+///   contact in which the arm pushed the probe towards its tip:
 ///   the end joint's velocity had a component of more than 1 mm/s along the probe axis towards
 ///   the tip, the joint's set point was driving it that way (moving towards the tip, or more than
 ///   0.1 mm ahead of the joint along the axis), and the tip pressed with at least the tactile
 ///   threshold force (`contact_threshold_n`). Sliding while pushing; a grazing touch below the
 ///   threshold carries no friction worth the name, and a held joint's jitter is not a push.
 ///   Counted outside insertions only: the pushing of the paper's Fig. 1, a probe driven along
-///   the surface with its tip ahead of the joint.
+///   the surface with its tip ahead of the joint. The sliding speed, not the step-to-step move
+///   of the contact point: a tip touching at two points (a vertex under the cap) reports
+///   whichever presses harder, and that point can hop a millimetre in one step while nothing
+///   slides.
 /// - `approach_slide_m`: the same slide, during insertions (the approach along the probe axis
-///   and its preload). A tip that meets a face at more than the friction angle from its normal
+///   and its preload) and wherever else the set point moves along the probe's own axis (within
+///   [`AXIAL_RAD`]), such as a free move's last leg into a posture below the lid's line. A tip that meets a face at more than the friction angle from its normal
 ///   slides under any axial force, so this measures the insertion geometry, not the tracing.
 /// - `jam_events`: episodes in which the end-joint set point moved, the probe was in contact, and
 ///   for longer than `jam_time_s` either the end joint advanced along the set-point velocity at
@@ -127,7 +132,6 @@ impl StickSlipCounter {
 #[derive(Debug, Clone, Default)]
 pub(crate) struct InstrumentState {
     pub counts: Instruments,
-    prev_tip: Option<Vec2>,
     prev_cmd_vel: Option<Vec2>,
     blocked_s: f64,
     jam_counted: bool,
@@ -141,6 +145,16 @@ const STICK_FRAC: f64 = 0.25;
 const PUSH_SPEED_MPS: f64 = 1e-3;
 /// Set-point lead along the probe axis above which the arm counts as pushing, metres.
 const PUSH_LEAD_M: f64 = 1e-4;
+
+/// Largest angle between the set point's velocity and the probe axis at which a drive counts
+/// as axial (an approach along the probe, whatever primitive runs), radians.
+const AXIAL_RAD: f64 = 0.05;
+
+/// Whether the set point moves along the probe's own axis, towards the tip.
+fn axial(cmd_vel: Vec2, probe_dir: Vec2) -> bool {
+    let speed = cmd_vel.norm();
+    speed > 0.0 && cmd_vel.dot(&probe_dir) >= speed * AXIAL_RAD.cos()
+}
 
 /// One step's observations for the instruments.
 pub(crate) struct StepObservation {
@@ -174,18 +188,18 @@ impl InstrumentState {
         c.steps += 1;
         c.sim_time_s += o.dt;
         c.max_penetration_m = c.max_penetration_m.max(o.penetration);
-        if let (Some(now), Some(before)) = (o.tip_point, self.prev_tip)
+        if o.tip_point.is_some()
             && o.joint_vel.dot(&o.probe_dir) > PUSH_SPEED_MPS
             && (o.cmd_vel.dot(&o.probe_dir) > PUSH_SPEED_MPS || o.cmd_lead > PUSH_LEAD_M)
             && o.tip_force_n >= o.contact_threshold_n
         {
-            if o.approach {
-                c.approach_slide_m += (now - before).norm();
+            let slid = o.tip_tangential_speed * o.dt;
+            if o.approach || axial(o.cmd_vel, o.probe_dir) {
+                c.approach_slide_m += slid;
             } else {
-                c.pushing_slide_m += (now - before).norm();
+                c.pushing_slide_m += slid;
             }
         }
-        self.prev_tip = o.tip_point;
 
         let speed = o.cmd_vel.norm();
         let steady = speed > 0.0 && self.prev_cmd_vel == Some(o.cmd_vel);
@@ -221,5 +235,78 @@ impl InstrumentState {
         self.stick_slip
             .observe(steady, tip, o.mu_s, o.slip_threshold);
         c.stick_slip_events = self.stick_slip.events;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A pushed step: the joint driven towards the tip 0.2 rad off the probe's axis, the tip
+    /// pressing with 1 N at `tip`, sliding at `slip_mps`.
+    fn pushed(tip: Vec2, slip_mps: f64) -> StepObservation {
+        let down = Vec2::new(0.0, -1.0);
+        let drive = Vec2::new(0.2f64.sin(), -0.2f64.cos()) * 0.05;
+        StepObservation {
+            dt: 1e-3,
+            tip_point: Some(tip),
+            tip_normal: Some(Vec2::new(0.0, 1.0)),
+            tip_tangential_speed: slip_mps,
+            tip_force_n: 1.0,
+            tip_friction_n: 0.0,
+            mu_s: 0.0,
+            contact_threshold_n: 0.05,
+            cmd_lead: 0.0,
+            in_contact: true,
+            joint_vel: drive,
+            probe_dir: down,
+            cmd_vel: drive,
+            penetration: 0.0,
+            slip_threshold: 0.002,
+            jam_time_s: 0.05,
+            approach: false,
+        }
+    }
+
+    #[test]
+    fn pushing_slide_integrates_the_sliding_speed() {
+        let mut st = InstrumentState::default();
+        for k in 0..100 {
+            st.observe(&pushed(Vec2::new(k as f64 * 1e-4, 0.0), 0.1));
+        }
+        assert!((st.counts.pushing_slide_m - 0.01).abs() < 1e-9);
+        assert_eq!(st.counts.approach_slide_m, 0.0);
+    }
+
+    #[test]
+    fn an_axial_drive_slides_as_an_approach_and_a_slanted_one_pushes() {
+        // Driven 0.2 rad off the probe's axis (towards the tip): a push.
+        let mut st = InstrumentState::default();
+        for _ in 0..10 {
+            st.observe(&pushed(Vec2::zeros(), 0.1));
+        }
+        assert!((st.counts.pushing_slide_m - 1e-3).abs() < 1e-12);
+        assert_eq!(st.counts.approach_slide_m, 0.0);
+        // The same drive along the axis, outside any insertion: an approach's slide.
+        let mut st = InstrumentState::default();
+        for _ in 0..10 {
+            let mut o = pushed(Vec2::zeros(), 0.1);
+            let v = Vec2::new(0.0, -0.05);
+            (o.cmd_vel, o.joint_vel) = (v, v);
+            st.observe(&o);
+        }
+        assert_eq!(st.counts.pushing_slide_m, 0.0);
+        assert!((st.counts.approach_slide_m - 1e-3).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_contact_point_that_hops_while_nothing_slides_is_no_slide() {
+        // Two contact points under the cap take turns as the stronger one: the reported point
+        // jumps 1 mm each step, the probe does not slide.
+        let mut st = InstrumentState::default();
+        for k in 0..100 {
+            st.observe(&pushed(Vec2::new((k % 2) as f64 * 1e-3, 0.0), 0.0));
+        }
+        assert_eq!(st.counts.pushing_slide_m, 0.0);
     }
 }

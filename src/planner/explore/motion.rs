@@ -60,20 +60,22 @@ impl Run<'_> {
         // The get-clear ladder: retract along the probe until the tip is above the lid's line,
         // then rise along the lid's normal. A probe left lying almost flat after a trace may have
         // no room behind it, or its tip on a wall a rise drags it along: then rise without
-        // retracting, or back off by the clearance first, whichever is free.
+        // retracting, or back off by the clearance first, whichever is free. A probe that
+        // points up or lies flat cannot lift its tip by retracting; if its tip touches, a rise
+        // would drag it along what it touches, so it backs off first (a pull: the tip trails),
+        // and no rung repeats the one before it.
+        let mut rungs: Vec<f64> = Vec::new();
         for attempt in 0..self.cfg.motion.get_clear_tries {
             let s = self.probe.sensors().clone();
             let tip = s.joint_pos + s.probe_dir * l;
             if height(tip) >= clear && height(s.joint_pos) >= l + clear {
                 break;
             }
-            let retract = match attempt {
-                0 if s.probe_dir.dot(&up) < -1e-3 => {
-                    ((clear - height(tip)) / -s.probe_dir.dot(&up)).max(0.0)
-                }
-                0 | 1 => 0.0,
-                _ => clear,
-            };
+            if attempt == 0 {
+                let sink = s.probe_dir.dot(&up);
+                rungs = ladder(sink, clear - height(tip), s.tip().is_some(), clear);
+            }
+            let retract = rungs[attempt.min(rungs.len() - 1)];
             let after = s.joint_pos - s.probe_dir * retract;
             let high = after + up * (l + clear - height(after)).max(0.0);
             let end = self.probe.move_free(retract, high, s.probe_angle()).end;
@@ -155,5 +157,45 @@ impl Run<'_> {
         let tip = Posture::tip(s)?;
         let only_tip = s.contacts.iter().all(|c| c.face == crate::probe::Face::Tip);
         ((tip.contact - d.contact).norm() < tol && only_tip).then_some(tip)
+    }
+}
+/// The get-clear ladder's retracts, in the order tried: a probe pointing down (`sink`, its
+/// direction's component along the lid's upward normal, below 0) first retracts until its tip
+/// is `below_m` higher; one that points up or lies flat cannot lift its tip that way, and if the
+/// tip touches, it backs off `clear_m` first rather than drag the tip in a rise. Then a rise
+/// without retracting, then a back-off by `clear_m`.
+fn ladder(sink: f64, below_m: f64, tip_touches: bool, clear_m: f64) -> Vec<f64> {
+    let first = if sink < -1e-3 {
+        Some((below_m / -sink).max(0.0))
+    } else {
+        tip_touches.then_some(clear_m)
+    };
+    first.into_iter().chain([0.0, clear_m]).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::ladder;
+
+    #[test]
+    fn a_probe_pointing_down_retracts_its_tip_above_the_lid_first() {
+        // Pointing straight down with the tip 3 cm below where it must be: retract 3 cm.
+        let r = ladder(-1.0, 0.03, true, 0.01);
+        assert_eq!(r, vec![0.03, 0.0, 0.01]);
+    }
+
+    #[test]
+    fn a_touching_tip_that_cannot_retract_upwards_backs_off_before_any_rise() {
+        // Pointing up (or flat) with the tip on a wall: back off, then rise, never two rises.
+        assert_eq!(ladder(0.5, 0.03, true, 0.01), vec![0.01, 0.0, 0.01]);
+        assert_eq!(ladder(0.0, 0.03, true, 0.01), vec![0.01, 0.0, 0.01]);
+        // A free tip rises at once.
+        assert_eq!(ladder(0.5, 0.03, false, 0.01), vec![0.0, 0.01]);
+        for r in [
+            ladder(0.5, 0.03, true, 0.01),
+            ladder(0.5, 0.03, false, 0.01),
+        ] {
+            assert!(r.windows(2).all(|w| w[0] != w[1]), "{r:?} repeats a rung");
+        }
     }
 }
