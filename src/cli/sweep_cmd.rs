@@ -45,6 +45,10 @@ pub struct SweepArgs {
     /// and lean).
     #[arg(long, value_name = "FILE", conflicts_with = "shard")]
     plot: Option<PathBuf>,
+    /// Draw success (with its 95% interval) and mean coverage against mu_s as SVG, one line per
+    /// strategy (and per drive, lean and tau0 when the sweep has several): the thesis picture.
+    #[arg(long, value_name = "FILE", conflicts_with = "shard")]
+    friction_plot: Option<PathBuf>,
     /// Draw the jam map as SVG: for pushing and pulling side by side (one row of panels per
     /// drive), success (colour) and jams per run (number) over lean and mu_s, pooled over mu_k
     /// and tau0, with the quasi-static boundary mu = cot(lean) of a pushed probe.
@@ -159,6 +163,7 @@ pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
     let rows = sweep_rows(points, n, &records, &config.success);
     let pictures = Pictures {
         plot: args.plot.clone(),
+        friction_plot: args.friction_plot.clone(),
         jam_map: args.jam_map.clone(),
         stick_slip: args.stick_slip_plot.clone(),
         title: format!(

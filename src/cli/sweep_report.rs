@@ -1,16 +1,18 @@
 //! What a finished sweep writes and prints: the CSV, the table, the recommended bands and the
-//! pictures (`--plot`, `--jam-map`, `--stick-slip-plot`).
+//! pictures (`--plot`, `--friction-plot`, `--jam-map`, `--stick-slip-plot`).
 
 use super::io::{bad, write_text};
 use anyhow::Context;
 use pullsense::batch::{JamMap, SweepRow, recommend_bands, stick_slip_lines};
-use pullsense::render::{render_jam_map, render_stick_slip, render_sweep};
+use pullsense::render::{render_friction, render_jam_map, render_stick_slip, render_sweep};
 use std::path::{Path, PathBuf};
 
 /// Where the pictures go (each optional) and their title.
 pub struct Pictures {
     /// Success and time against `tau0`.
     pub plot: Option<PathBuf>,
+    /// Success and coverage against `mu_s`.
+    pub friction_plot: Option<PathBuf>,
     /// The jam map.
     pub jam_map: Option<PathBuf>,
     /// Stick-slip against `mu_s − mu_k`.
@@ -77,6 +79,11 @@ pub fn report(rows: &[SweepRow], out: &Path, pictures: &Pictures) -> anyhow::Res
     println!("  wrote {}", out.display());
     if let Some(path) = &pictures.plot {
         let svg = render_sweep(rows, &pictures.title).map_err(anyhow::Error::msg)?;
+        write_text(path, &svg)?;
+        println!("  wrote {}", path.display());
+    }
+    if let Some(path) = &pictures.friction_plot {
+        let svg = render_friction(rows, &pictures.title).map_err(anyhow::Error::msg)?;
         write_text(path, &svg)?;
         println!("  wrote {}", path.display());
     }

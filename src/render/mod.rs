@@ -4,6 +4,7 @@
 
 mod arm_view;
 mod exploration_view;
+mod friction_plot;
 mod jam_map_plot;
 mod replay_data;
 mod replay_page;
@@ -14,6 +15,7 @@ mod world_view;
 
 pub use arm_view::render_arm;
 pub use exploration_view::render_exploration;
+pub use friction_plot::render_friction;
 pub use jam_map_plot::{render_jam_map, success_colour};
 pub use replay_data::{PageConfig, page_data, thin};
 pub use replay_page::render_replay;
