@@ -104,22 +104,32 @@ fn draw(
         .x_desc("static friction mu_s")
         .y_desc("success rate (95% Wilson interval)")
         .draw()?;
+    // Each line's intervals sit a little apart so that equal ones do not hide each other.
+    let shift = |i: usize| (i as f64 - (lines.len() as f64 - 1.0) / 2.0) * 0.01 * (hi + 2.0 * pad);
     for (i, l) in lines.iter().enumerate() {
         let c = PALETTE[i % PALETTE.len()];
         let pts = series(l);
+        let dx = shift(i);
         chart
             .draw_series(LineSeries::new(
-                pts.iter().map(|r| (r.mu_s, r.success_rate)),
+                pts.iter().map(|r| (r.mu_s + dx, r.success_rate)),
                 c.stroke_width(2),
             ))?
             .label(label(l))
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
         chart.draw_series(pts.iter().map(|r| {
-            ErrorBar::new_vertical(r.mu_s, r.success_lo, r.success_rate, r.success_hi, c, 6)
+            ErrorBar::new_vertical(
+                r.mu_s + dx,
+                r.success_lo,
+                r.success_rate,
+                r.success_hi,
+                c,
+                6,
+            )
         }))?;
         chart.draw_series(
             pts.iter()
-                .map(|r| Circle::new((r.mu_s, r.success_rate), 3, c.filled())),
+                .map(|r| Circle::new((r.mu_s + dx, r.success_rate), 3, c.filled())),
         )?;
     }
     chart
