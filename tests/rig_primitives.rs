@@ -165,8 +165,19 @@ fn rotation_freedom_tells_a_concave_point_from_a_slope() {
     // slope; turning it right (counter-clockwise) lifts it off.
     rig.reset(v2(-0.05, above), -FRAC_PI_2).unwrap();
     rig.insert(Insertion::slow(0.5));
+    let (a0, t0) = (rig.sensors().probe_angle(), rig.sensors().time_s);
     let f = rig.rotation_freedom();
     assert!(f.ccw_free && !f.cw_free, "on the left slope: {f:?}");
+    // The probe ends where it started, turned back within 1 mrad; the free way's turn back ends
+    // once the probe is there and at rest, before the 0.1 s it may take.
+    let back = (rig.sensors().probe_angle() - a0).abs();
+    assert!(
+        back < 1.5e-3,
+        "the probe ended {back} rad off its start angle"
+    );
+    let took = rig.sensors().time_s - t0;
+    println!("rotation freedom on the slope: {took:.3} s, {back:.5} rad off");
+    assert!(took < 0.3, "the probe took {took} s");
 }
 
 #[test]

@@ -29,6 +29,13 @@ const BLOCK_ANGLE_RAD: f64 = 0.15;
 const LEAVE_M: f64 = 0.003;
 /// Longest an insertion's preload waits, beyond its own time, for the touch to hold, seconds.
 const PRELOAD_SETTLE_S: f64 = 0.3;
+/// A rotation-freedom probe has turned back once the probe is within this of its start angle,
+/// radians, ...
+const RESTORED_RAD: f64 = 1e-3;
+/// ... turning slower than this, rad/s, ...
+const RESTORED_RADPS: f64 = 0.05;
+/// ... and at least this many steps after the probing torque ended.
+const RESTORE_MIN_STEPS: u64 = 10;
 /// Steps in a row the touch must hold to end the preload.
 const PRELOAD_STEADY_STEPS: usize = 10;
 
@@ -335,12 +342,20 @@ impl Probe for Rig {
                     break;
                 }
             }
-            for _ in 0..self.steps_for(0.1) {
-                self.step(Command {
+            // Turn back to the start angle: until the probe is there and at rest, at most 0.1 s.
+            for k in 0..self.steps_for(0.1) {
+                let s = self.step(Command {
                     target: p0,
                     target_vel: Vec2::zeros(),
                     end: EndGoal::Angle(a0),
                 });
+                let spin: f64 = s.joint_speeds.iter().sum();
+                if k + 1 >= RESTORE_MIN_STEPS
+                    && wrap_pi(s.probe_angle() - a0).abs() < RESTORED_RAD
+                    && spin.abs() < RESTORED_RADPS
+                {
+                    break;
+                }
             }
         }
         RotationFreedom {
