@@ -2,7 +2,7 @@
 //! static friction `mu_s`, one line per strategy (and per drive, lean and `tau0` when the sweep
 //! has more than one of them).
 
-use super::sweep_plot::PALETTE;
+use super::sweep_plot::{Area, PALETTE, dotted_lines};
 use crate::batch::SweepRow;
 use plotters::prelude::*;
 
@@ -42,8 +42,6 @@ pub fn render_friction(rows: &[SweepRow], title: &str) -> Result<String, String>
     }
     Ok(svg)
 }
-
-type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
 
 fn draw(
     root: &Area<'_>,
@@ -139,29 +137,19 @@ fn draw(
         .border_style(BLACK)
         .draw()?;
 
-    let mut chart = ChartBuilder::on(&bottom)
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(60)
-        .build_cartesian_2d(x, 0.0..1.02)?;
-    chart
-        .configure_mesh()
-        .x_desc("static friction mu_s")
-        .y_desc("mean coverage")
-        .draw()?;
-    for (i, l) in lines.iter().enumerate() {
-        let c = PALETTE[i % PALETTE.len()];
-        let pts = series(l);
-        chart.draw_series(LineSeries::new(
-            pts.iter().map(|r| (r.mu_s, r.coverage_mean)),
-            c.stroke_width(2),
-        ))?;
-        chart.draw_series(
-            pts.iter()
-                .map(|r| Circle::new((r.mu_s, r.coverage_mean), 3, c.filled())),
-        )?;
-    }
-    Ok(())
+    let coverage: Vec<_> = lines
+        .iter()
+        .enumerate()
+        .map(|(i, l)| {
+            let pts = series(l)
+                .iter()
+                .map(|r| (r.mu_s, r.coverage_mean))
+                .collect();
+            (PALETTE[i % PALETTE.len()], pts)
+        })
+        .collect();
+    let axes = ("static friction mu_s", "mean coverage");
+    dotted_lines(&bottom, (x, 0.0..1.02), axes, &coverage)
 }
 
 #[cfg(test)]

@@ -27,7 +27,7 @@ pub fn render_sweep(rows: &[SweepRow], title: &str) -> Result<String, String> {
     Ok(svg)
 }
 
-type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
+pub(super) type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
 
 fn draw(root: &Area<'_>, rows: &[SweepRow], title: &str) -> Result<(), Box<dyn std::error::Error>> {
     root.fill(&WHITE)?;
@@ -94,27 +94,42 @@ fn draw(root: &Area<'_>, rows: &[SweepRow], title: &str) -> Result<(), Box<dyn s
         .border_style(BLACK)
         .draw()?;
 
-    let mut chart = ChartBuilder::on(&bottom)
+    let time: Vec<_> = settings
+        .iter()
+        .enumerate()
+        .map(|(i, key)| {
+            let pts = series(key)
+                .iter()
+                .map(|r| (r.tau0, r.sim_time_mean_s))
+                .collect();
+            (PALETTE[i % PALETTE.len()], pts)
+        })
+        .collect();
+    let axes = ("tau0 (N·m)", "simulated time per run (s)");
+    dotted_lines(&bottom, (x, 0.0..time_hi), axes, &time)
+}
+
+/// A panel of lines with a dot at each point, one `(colour, points)` per line, over the
+/// `(x, y)` ranges, with the axes' descriptions.
+pub(super) fn dotted_lines(
+    area: &Area<'_>,
+    (x, y): (std::ops::Range<f64>, std::ops::Range<f64>),
+    (x_desc, y_desc): (&str, &str),
+    lines: &[(RGBColor, Vec<(f64, f64)>)],
+) -> Result<(), Box<dyn std::error::Error>> {
+    let mut chart = ChartBuilder::on(area)
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(60)
-        .build_cartesian_2d(x, 0.0..time_hi)?;
+        .build_cartesian_2d(x, y)?;
     chart
         .configure_mesh()
-        .x_desc("tau0 (N·m)")
-        .y_desc("simulated time per run (s)")
+        .x_desc(x_desc)
+        .y_desc(y_desc)
         .draw()?;
-    for (i, key) in settings.iter().enumerate() {
-        let c = PALETTE[i % PALETTE.len()];
-        let pts = series(key);
-        chart.draw_series(LineSeries::new(
-            pts.iter().map(|r| (r.tau0, r.sim_time_mean_s)),
-            c.stroke_width(2),
-        ))?;
-        chart.draw_series(
-            pts.iter()
-                .map(|r| Circle::new((r.tau0, r.sim_time_mean_s), 3, c.filled())),
-        )?;
+    for (c, pts) in lines {
+        chart.draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))?;
+        chart.draw_series(pts.iter().map(|&p| Circle::new(p, 3, c.filled())))?;
     }
     Ok(())
 }
