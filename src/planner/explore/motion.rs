@@ -159,6 +159,7 @@ impl Run<'_> {
         ((tip.contact - d.contact).norm() < tol && only_tip).then_some(tip)
     }
 }
+
 /// The get-clear ladder's retracts, in the order tried: a probe pointing down (`sink`, its
 /// direction's component along the lid's upward normal, below 0) first retracts until its tip
 /// is `below_m` higher; one that points up or lies flat cannot lift its tip that way, and if the
