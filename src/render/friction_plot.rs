@@ -2,7 +2,7 @@
 //! static friction `mu_s`, one line per strategy (and per drive, lean and `tau0` when the sweep
 //! has more than one of them).
 
-use super::sweep_plot::{Area, PALETTE, dotted_lines};
+use super::sweep_plot::{Area, PALETTE, SuccessLine, dotted_lines, success_panel};
 use crate::batch::SweepRow;
 use plotters::prelude::*;
 
@@ -92,50 +92,29 @@ fn draw(
         v
     };
 
-    let mut chart = ChartBuilder::on(&top)
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(60)
-        .build_cartesian_2d(x.clone(), 0.0..1.02)?;
-    chart
-        .configure_mesh()
-        .x_desc("static friction mu_s")
-        .y_desc("success rate (95% Wilson interval)")
-        .draw()?;
     // Each line's intervals sit a little apart so that equal ones do not hide each other.
     let shift = |i: usize| (i as f64 - (lines.len() as f64 - 1.0) / 2.0) * 0.01 * (hi + 2.0 * pad);
-    for (i, l) in lines.iter().enumerate() {
-        let c = PALETTE[i % PALETTE.len()];
-        let pts = series(l);
-        let dx = shift(i);
-        chart
-            .draw_series(LineSeries::new(
-                pts.iter().map(|r| (r.mu_s + dx, r.success_rate)),
-                c.stroke_width(2),
-            ))?
-            .label(label(l))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
-        chart.draw_series(pts.iter().map(|r| {
-            ErrorBar::new_vertical(
-                r.mu_s + dx,
-                r.success_lo,
-                r.success_rate,
-                r.success_hi,
-                c,
-                6,
-            )
-        }))?;
-        chart.draw_series(
-            pts.iter()
-                .map(|r| Circle::new((r.mu_s + dx, r.success_rate), 3, c.filled())),
-        )?;
-    }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::MiddleRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()?;
+    let success: Vec<SuccessLine> = lines
+        .iter()
+        .enumerate()
+        .map(|(i, l)| SuccessLine {
+            colour: PALETTE[i % PALETTE.len()],
+            label: label(l),
+            points: series(l)
+                .iter()
+                .map(|r| {
+                    (
+                        r.mu_s + shift(i),
+                        r.success_rate,
+                        r.success_lo,
+                        r.success_hi,
+                    )
+                })
+                .collect(),
+        })
+        .collect();
+    let at = (x.clone(), "static friction mu_s");
+    success_panel(&top, at, &success, SeriesLabelPosition::MiddleRight)?;
 
     let coverage: Vec<_> = lines
         .iter()

@@ -59,40 +59,20 @@ fn draw(root: &Area<'_>, rows: &[SweepRow], title: &str) -> Result<(), Box<dyn s
         v
     };
 
-    let mut chart = ChartBuilder::on(&top)
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(60)
-        .build_cartesian_2d(x.clone(), 0.0..1.02)?;
-    chart
-        .configure_mesh()
-        .x_desc("tau0 (N·m)")
-        .y_desc("success rate (95% Wilson interval)")
-        .draw()?;
-    for (i, key) in settings.iter().enumerate() {
-        let c = PALETTE[i % PALETTE.len()];
-        let pts = series(key);
-        chart
-            .draw_series(LineSeries::new(
-                pts.iter().map(|r| (r.tau0, r.success_rate)),
-                c.stroke_width(2),
-            ))?
-            .label(label(key, drives.len() > 1, leans.len() > 1))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
-        chart.draw_series(pts.iter().map(|r| {
-            ErrorBar::new_vertical(r.tau0, r.success_lo, r.success_rate, r.success_hi, c, 6)
-        }))?;
-        chart.draw_series(
-            pts.iter()
-                .map(|r| Circle::new((r.tau0, r.success_rate), 3, c.filled())),
-        )?;
-    }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::LowerRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()?;
+    let success: Vec<SuccessLine> = settings
+        .iter()
+        .enumerate()
+        .map(|(i, key)| SuccessLine {
+            colour: PALETTE[i % PALETTE.len()],
+            label: label(key, drives.len() > 1, leans.len() > 1),
+            points: series(key)
+                .iter()
+                .map(|r| (r.tau0, r.success_rate, r.success_lo, r.success_hi))
+                .collect(),
+        })
+        .collect();
+    let at = (x.clone(), "tau0 (N·m)");
+    success_panel(&top, at, &success, SeriesLabelPosition::LowerRight)?;
 
     let time: Vec<_> = settings
         .iter()
@@ -107,6 +87,60 @@ fn draw(root: &Area<'_>, rows: &[SweepRow], title: &str) -> Result<(), Box<dyn s
         .collect();
     let axes = ("tau0 (N·m)", "simulated time per run (s)");
     dotted_lines(&bottom, (x, 0.0..time_hi), axes, &time)
+}
+
+/// One line of a success panel: its colour, legend, and `(x, rate, low, high)` per point.
+pub(super) struct SuccessLine {
+    pub colour: RGBColor,
+    pub label: String,
+    pub points: Vec<(f64, f64, f64, f64)>,
+}
+
+/// A panel of success rates over `x` (described by `x_desc`), each point with its 95% interval,
+/// one line per [`SuccessLine`], and the legend at `legend`.
+pub(super) fn success_panel(
+    area: &Area<'_>,
+    (x, x_desc): (std::ops::Range<f64>, &str),
+    lines: &[SuccessLine],
+    legend: SeriesLabelPosition,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let mut chart = ChartBuilder::on(area)
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(x, 0.0..1.02)?;
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc("success rate (95% Wilson interval)")
+        .draw()?;
+    for l in lines {
+        let c = l.colour;
+        chart
+            .draw_series(LineSeries::new(
+                l.points.iter().map(|&(x, rate, _, _)| (x, rate)),
+                c.stroke_width(2),
+            ))?
+            .label(l.label.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+        chart.draw_series(
+            l.points
+                .iter()
+                .map(|&(x, rate, lo, hi)| ErrorBar::new_vertical(x, lo, rate, hi, c, 6)),
+        )?;
+        chart.draw_series(
+            l.points
+                .iter()
+                .map(|&(x, rate, _, _)| Circle::new((x, rate), 3, c.filled())),
+        )?;
+    }
+    chart
+        .configure_series_labels()
+        .position(legend)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
+    Ok(())
 }
 
 /// A panel of lines with a dot at each point, one `(colour, points)` per line, over the
