@@ -18,12 +18,17 @@ pub struct Scale {
     pub chord_tol_m: f64,
     /// A jump lands inside an area when this far beyond its chord, metres.
     pub inside_margin_m: f64,
+    /// A line this close to a sensed point may have touched the surface behind it: the
+    /// probe's diameter (a sensed point lies a radius off the surface), metres.
+    pub graze_m: f64,
 }
 
 impl Scale {
-    /// The lengths of `cfg` for a world of smoothness scale `eps`.
-    pub fn new(cfg: &PlannerConfig, eps: f64) -> Scale {
+    /// The lengths of `cfg` for a world of smoothness scale `eps` and a probe of radius
+    /// `probe_radius_m`.
+    pub fn new(cfg: &PlannerConfig, eps: f64, probe_radius_m: f64) -> Scale {
         Scale {
+            graze_m: 2.0 * probe_radius_m,
             eps,
             same_m: cfg.same_point_eps_frac * eps,
             chord_tol_m: cfg.motion.chord_tol_eps * eps,
@@ -57,8 +62,22 @@ impl Scale {
             // start + t·dir = a + u·d
             let t = cross(area.a - start, d) / den;
             let u = cross(area.a - start, dir) / den;
-            (0.0..1.0).contains(&u) && (p - start).dot(&dir) >= t - self.chord_tol_m
+            (0.0..1.0).contains(&u)
+                && (p - start).dot(&dir) >= t - self.chord_tol_m
+                && !self.rounded_an_end(area, Segment::new(start + dir * t, p))
         }
+    }
+
+    /// Whether the path from the chord's crossing to the contact, `path`, ends past one of the
+    /// chord's ends (beyond the perpendicular there) after passing within `graze_m` of that end.
+    /// An end is a sensed point a radius off the surface, so such a probe may have touched the
+    /// corner there and slid round it: what it met lies past the corner, not between the ends.
+    pub fn rounded_an_end(&self, area: &Area, path: Segment) -> bool {
+        let d = area.b - area.a;
+        let len = d.norm();
+        let along = (path.b - area.a).dot(&d) / len;
+        (along < 0.0 && path.distance_to(area.a) < self.graze_m)
+            || (along > len && path.distance_to(area.b) < self.graze_m)
     }
 
     /// Whether `p` lies between the perpendiculars to the chord at its ends, and is not an end:
@@ -164,6 +183,7 @@ mod tests {
         same_m: 0.001,
         chord_tol_m: 0.001,
         inside_margin_m: 0.001,
+        graze_m: 0.002,
     };
 
     /// A level chord from (-0.05, -0.02) to (0.05, -0.02), the solid below it.
@@ -213,7 +233,6 @@ mod tests {
             accept: Acceptance::BeyondChord,
         };
         let past = v2(0.053, -0.02008);
-        assert!(SCALE.crossed_chord(&a, &line, past));
         assert!(SCALE.past_an_end_on_the_line(&a, past));
         assert!(!SCALE.accepts(&a, &line, past));
         assert!(!SCALE.accepts_side(&a, &line, past));
@@ -222,6 +241,39 @@ mod tests {
         assert!(SCALE.accepts(&a, &line, v2(0.053, -0.03)));
         // On the line between the ends is not past an end.
         assert!(!SCALE.past_an_end_on_the_line(&a, v2(0.02, -0.02)));
+    }
+
+    #[test]
+    fn a_line_that_rounds_an_end_closely_meets_what_lies_past_it() {
+        // A lip's face sensed from the pocket's side: a nearly upright chord from its lower
+        // corner A up to the lid's end B, the pocket under the lip beyond it (x larger).
+        let a = Area::lid(v2(0.2972, -0.0115), v2(0.2982, 0.0));
+        // A line straight down through the chord's middle slides past A half a millimetre
+        // away and meets the floor 38 mm below it: rounded the corner, not the area's.
+        let down = PassLine {
+            family: PassFamily::AboveChord,
+            on_lid: v2(0.2977, 0.0),
+            aim: v2(0.2977, -1.0),
+            accept: Acceptance::BeyondChord,
+        };
+        let floor = v2(0.2971, -0.0499);
+        assert!(SCALE.rounded_an_end(&a, Segment::new(v2(0.2977, -0.0057), floor)));
+        assert!(!SCALE.crossed_chord(&a, &down, floor));
+        assert!(!SCALE.accepts(&a, &down, floor));
+        assert!(!SCALE.accepts_side(&a, &down, floor));
+        // A line that enters through the chord and stays a diameter clear of A meets the
+        // pocket past A: that counts.
+        let slanted = PassLine {
+            family: PassFamily::QuarterAims,
+            on_lid: v2(0.2877, 0.0),
+            aim: v2(0.3177, -0.02),
+            accept: Acceptance::BeyondChord,
+        };
+        let under = v2(0.3327, -0.03);
+        assert!(SCALE.crossed_chord(&a, &slanted, under));
+        assert!(SCALE.accepts(&a, &slanted, under));
+        // Met between the ends' perpendiculars, the same close pass counts.
+        assert!(!SCALE.rounded_an_end(&a, Segment::new(v2(0.2977, -0.0057), v2(0.2985, -0.008))));
     }
 
     #[test]

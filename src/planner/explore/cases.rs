@@ -98,11 +98,12 @@ impl TraceWatch {
         fin: Posture,
         lid: Segment,
         cfg: &PlannerConfig,
-        eps: f64,
+        scale: Scale,
     ) -> TraceWatch {
+        let eps = scale.eps;
         TraceWatch {
             lid,
-            scale: Scale::new(cfg, eps),
+            scale,
             fin: fin.contact,
             fin_surface: fin.surface,
             v,
@@ -277,6 +278,7 @@ mod tests {
             same_m: 0.5 * EPS,
             chord_tol_m: 0.5 * EPS,
             inside_margin_m: 0.5 * EPS,
+            graze_m: 0.002,
         }
     }
 
@@ -317,7 +319,7 @@ mod tests {
     fn watch() -> TraceWatch {
         let start = Posture::new(v2(0.0, 0.0), v2(0.0, -0.12));
         let v = v2(-1.0, 1.0).normalize();
-        TraceWatch::new(start, v, fin(), lid(), &PlannerConfig::default(), EPS)
+        TraceWatch::new(start, v, fin(), lid(), &PlannerConfig::default(), scale())
     }
 
     /// Run a watch over samples; return what it traced and how many samples it read.
@@ -417,7 +419,14 @@ mod tests {
             ..PlannerConfig::default()
         };
         let start = Posture::new(v2(0.0, 0.0), v2(0.0, -0.12));
-        let w = TraceWatch::new(start, v2(-1.0, 1.0).normalize(), fin(), lid(), &cfg, EPS);
+        let w = TraceWatch::new(
+            start,
+            v2(-1.0, 1.0).normalize(),
+            fin(),
+            lid(),
+            &cfg,
+            scale(),
+        );
         // (The same tip point, the probe now leaning along the motion.)
         let mut s = tip_at(0.0, -0.12);
         s.probe_dir = v2(-1.0, -0.2).normalize();

@@ -61,10 +61,11 @@ pub fn explore(
 ) -> Exploration {
     let mut out = Exploration::empty();
     out.found_by = FoundBy::zero(&cfg.passes, &cfg.fallbacks);
+    let radius = probe.arm().probe_radius_m;
     let mut run = Run {
         probe: Counted::new(probe),
         cfg: cfg.clone(),
-        scale: Scale::new(cfg, eps),
+        scale: Scale::new(cfg, eps, radius),
         out,
         seen: Vec::new(),
         evidence: Evidence::default(),

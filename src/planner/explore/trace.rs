@@ -102,7 +102,7 @@ impl Run<'_> {
         } else {
             Posture::new(fin_posture.joint, fin)
         };
-        let mut watch = TraceWatch::new(d, v, watched_fin, lid, &self.cfg, self.scale.eps);
+        let mut watch = TraceWatch::new(d, v, watched_fin, lid, &self.cfg, self.scale);
         let max_d = self.cfg.trace.max_travel_factor * ((area.a - area.b).norm() + self.probe_m());
         self.probe.trace(
             TraceCommand {
