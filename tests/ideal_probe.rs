@@ -38,6 +38,12 @@ fn rotation_freedom_is_exact() {
     p.insert(Insertion::slow(1.0));
     let f = p.rotation_freedom();
     assert!(f.ccw_free && !f.cw_free, "{f:?}");
+    // What stops the blocked way is the tip on the slope; in free space nothing is blocked.
+    let stopped = f.blocked.expect("one way was blocked");
+    assert!(stopped.tip().is_some(), "{:?}", stopped.contacts);
+    p.reset(v2(-0.05, l + 0.05), -FRAC_PI_2).unwrap();
+    let f = p.rotation_freedom();
+    assert!(f.ccw_free && f.cw_free && f.blocked.is_none(), "{f:?}");
 }
 
 #[test]

@@ -4,7 +4,7 @@
 mod common;
 
 use pullsense::geometry::{point_in_polygon, v2};
-use pullsense::probe::{Insertion, MotionEnd, Probe, TraceCommand, TraceControl, Turn};
+use pullsense::probe::{Face, Insertion, MotionEnd, Probe, TraceCommand, TraceControl, Turn};
 use pullsense::sim::{Rig, RigConfig};
 use rand::{RngExt, SeedableRng};
 use std::f64::consts::FRAC_PI_2;
@@ -178,6 +178,46 @@ fn rotation_freedom_tells_a_concave_point_from_a_slope() {
     let took = rig.sensors().time_s - t0;
     println!("rotation freedom on the slope: {took:.3} s, {back:.5} rad off");
     assert!(took < 0.3, "the probe took {took} s");
+    // What stopped the blocked way is the tip, on the slope.
+    let stopped = f.blocked.as_ref().expect("one way was blocked");
+    assert!(
+        !stopped.contacts.is_empty() && stopped.contacts.iter().all(|c| c.face == Face::Tip),
+        "{:?}",
+        stopped.contacts
+    );
+    // In free space both ways are free and nothing stopped a turn.
+    rig.reset(v2(-0.05, above + 0.05), -FRAC_PI_2).unwrap();
+    let f = rig.rotation_freedom();
+    assert!(f.ccw_free && f.cw_free && f.blocked.is_none(), "{f:?}");
+}
+
+#[test]
+fn rotation_freedom_reports_a_side_that_stops_the_turn() {
+    // The probe leans down into stepped-pit over its left lid corner (-0.2, 0), its side 0.3 mm
+    // above the corner 5 cm short of the tip, the tip in free space over the first step.
+    let (_, mut rig) = rig_over("stepped-pit");
+    let l = rig.arm().probe_m;
+    let r = RigConfig::default().probe.radius_m;
+    let angle = -30f64.to_radians();
+    let (dir, normal) = (v2(angle.cos(), angle.sin()), v2(-angle.sin(), angle.cos()));
+    let on_axis = v2(-0.2, 0.0) + normal * (r + 3e-4);
+    rig.reset(on_axis - dir * (l - 0.05), angle).unwrap();
+    assert!(rig.sensors().contacts.is_empty());
+    let f = rig.rotation_freedom();
+    // Turning the tip down (clockwise) presses the side on the corner; up is free.
+    assert!(f.ccw_free && !f.cw_free, "{f:?}");
+    let stopped = f.blocked.as_ref().expect("the clockwise turn was blocked");
+    let side = stopped
+        .contacts
+        .iter()
+        .find(|c| c.face != Face::Tip)
+        .expect("a side contact stopped the turn");
+    assert!(
+        (side.s_m - (l - 0.05)).abs() < 0.005,
+        "the side touched at {} m of {l}",
+        side.s_m
+    );
+    assert!(stopped.tip().is_none(), "{:?}", stopped.contacts);
 }
 
 #[test]

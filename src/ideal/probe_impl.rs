@@ -321,9 +321,12 @@ impl Probe for IdealProbe {
                 .solid
                 .penetrates(self.joint, self.joint + unit(self.angle + s * 1e-4) * len)
         };
+        let (ccw_free, cw_free) = (free(1.0), free(-1.0));
+        // What stops a turn here is what the probe touches as it stands.
         let answer = RotationFreedom {
-            ccw_free: free(1.0),
-            cw_free: free(-1.0),
+            ccw_free,
+            cw_free,
+            blocked: (!ccw_free || !cw_free).then(|| self.sensors().clone()),
         };
         // The rig probes each way for up to 0.15 s and settles for 0.1 s.
         self.advance_time(0.5);

@@ -76,6 +76,10 @@ pub enum Fallback {
     GrazedTouch,
     /// No tip reached the area but the probe's side touched its contour: split it there.
     SideSplit,
+    /// Before a `W3` verdict on an area whose chord is shorter than two `eps`: a pass's tip
+    /// touched the surface on the chord's middle half, so the contour lies along the chord
+    /// there; the area is closed like a `W2` area.
+    FlushClose,
     /// Before a `W3` verdict: trace from each end's posture towards the other end.
     EndTraces,
     /// Inside tracing: a trace whose tip lifted off at once is tried again with the probe tilted.
@@ -88,11 +92,12 @@ pub enum Fallback {
 
 impl Fallback {
     /// Every fallback, in the default order.
-    pub const ALL: [Fallback; 7] = [
+    pub const ALL: [Fallback; 8] = [
         Fallback::Reinsert,
         Fallback::FeltGraze,
         Fallback::GrazedTouch,
         Fallback::SideSplit,
+        Fallback::FlushClose,
         Fallback::EndTraces,
         Fallback::TiltedRetry,
         Fallback::WallHug,
@@ -105,6 +110,7 @@ impl Fallback {
             Fallback::FeltGraze => "felt-graze",
             Fallback::GrazedTouch => "grazed-touch",
             Fallback::SideSplit => "side-split",
+            Fallback::FlushClose => "flush-close",
             Fallback::EndTraces => "end-traces",
             Fallback::TiltedRetry => "tilted-retry",
             Fallback::WallHug => "wall-hug",

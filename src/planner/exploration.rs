@@ -43,6 +43,8 @@ pub struct PlannerCounters {
     pub side_splits: u64,
     /// Areas dropped because earlier traces already join their ends (see [`super::known`]).
     pub known_closures: u64,
+    /// Areas closed by `flush-close`: a pass met the surface on a short chord.
+    pub flush_closures: u64,
     /// Tracing motions tried again with the probe tilted after the tip lifted off at once.
     pub tilted_retries: u64,
     /// Wall-hugging retries after a side contact at once.

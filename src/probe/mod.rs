@@ -67,12 +67,16 @@ pub struct MotionOutcome {
 }
 
 /// Free rotation of the probe about the end joint, from probing torques each way.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct RotationFreedom {
     /// The probe turned counter-clockwise under a small counter-clockwise torque.
     pub ccw_free: bool,
     /// The probe turned clockwise under a small clockwise torque.
     pub cw_free: bool,
+    /// The sensors as the first turn that did not get free ended: the contacts that stopped it
+    /// (on the tip, or on the probe's side), in the posture they stopped it in. `None` when
+    /// both ways were free.
+    pub blocked: Option<Sensors>,
 }
 
 /// The caller's verdict on one tracing sample.

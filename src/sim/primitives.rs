@@ -330,6 +330,7 @@ impl Probe for Rig {
         let tau = self.config().probe_torque_nm;
         let need = self.config().free_turn_rad;
         let mut free = [false; 2];
+        let mut blocked = None;
         for (k, sign) in [1.0, -1.0].into_iter().enumerate() {
             for _ in 0..self.steps_for(0.15) {
                 self.step(Command {
@@ -341,6 +342,9 @@ impl Probe for Rig {
                     free[k] = true;
                     break;
                 }
+            }
+            if !free[k] && blocked.is_none() {
+                blocked = Some(Rig::sensors(self).clone());
             }
             // Turn back to the start angle: until the probe is there and at rest, at most 0.1 s.
             for k in 0..self.steps_for(0.1) {
@@ -361,6 +365,7 @@ impl Probe for Rig {
         RotationFreedom {
             ccw_free: free[0],
             cw_free: free[1],
+            blocked,
         }
     }
 

@@ -121,6 +121,16 @@ impl Scale {
         }
     }
 
+    /// Whether `p` lies on the chord (within `chord_tol_m` of it) in its middle half: the
+    /// surface there is flush with the chord.
+    pub fn on_chord_middle(&self, area: &Area, p: Vec2) -> bool {
+        let d = area.b - area.a;
+        let len = d.norm();
+        let along = (p - area.a).dot(&d) / len;
+        let off = cross(d, p - area.a).abs() / len;
+        off < self.chord_tol_m && (0.25 * len..=0.75 * len).contains(&along)
+    }
+
     /// Whether `p` lies on the chord's own line past one of its ends (within `same_m` of the
     /// line, farther than `same_m` beyond the end): the surface the chord lies along, continuing
     /// past that end, not the area's contour between the ends.
@@ -304,6 +314,18 @@ mod tests {
         // Near G's edge (within eps) still counts; a lid's own area has no G to leave.
         assert!(SCALE.in_g(&a, v2(0.0505, -0.015)));
         assert!(SCALE.in_g(&area(), v2(0.045, 0.05)));
+    }
+
+    #[test]
+    fn a_contact_flush_with_the_chord_in_its_middle_half() {
+        // A 2.1 mm chord on a level floor.
+        let a = Area::lid(v2(0.0, -0.02), v2(0.0021, -0.02));
+        assert!(SCALE.on_chord_middle(&a, v2(0.001, -0.0204)));
+        // Too close to an end, or below the chord by more than the tolerance: not flush.
+        assert!(!SCALE.on_chord_middle(&a, v2(0.0003, -0.02)));
+        assert!(!SCALE.on_chord_middle(&a, v2(0.001, -0.0215)));
+        // Nor past an end on the chord's line.
+        assert!(!SCALE.on_chord_middle(&a, v2(0.004, -0.02)));
     }
 
     #[test]

@@ -10,7 +10,7 @@ use super::motion::lid_up;
 use super::passes::{Acceptance, LineContext, PassLine, candidate_lines};
 use crate::geometry::{Segment, angle_of};
 use crate::probe::Probe as _;
-use crate::probe::{Face, Insertion, MotionEnd};
+use crate::probe::{Face, Insertion, MotionEnd, Sensors};
 
 /// What one pass found.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -40,6 +40,8 @@ pub(super) struct EntryResult {
     pub grazed: Option<Posture>,
     /// The first accepted side contact.
     pub side: Option<Posture>,
+    /// The first tip contact that did not enter the area but lay on its chord's middle half.
+    pub flush: Option<Posture>,
 }
 
 impl Run<'_> {
@@ -67,6 +69,12 @@ impl Run<'_> {
                 }
                 o => o,
             };
+            if let PassOutcome::Tip(p) = outcome
+                && found.flush.is_none()
+                && self.scale.on_chord_middle(area, p.contact)
+            {
+                found.flush = Some(p);
+            }
             match outcome {
                 PassOutcome::Tip(p) if self.scale.accepts(area, &line, p.contact) => {
                     found.first = Some((p, line.family, rescued));
@@ -160,18 +168,21 @@ impl Run<'_> {
             if self.cfg.uses(Fallback::FeltGraze) {
                 // The tip met a face at a grazing angle and the preload slid it off: it rests
                 // against the face if a small torque turns the probe one way but not the other.
+                // The contact that stopped the blocked turn must be the tip's: the probe's side
+                // resting on the surface elsewhere blocks a turn as well, with the tip's end
+                // then in free space, off the surface.
                 let free = self.probe.rotation_freedom();
-                if free.ccw_free != free.cw_free {
+                if free.ccw_free != free.cw_free
+                    && free.blocked.as_ref().is_some_and(|b| tip_only(b).is_some())
+                {
                     return (PassOutcome::Tip(at_tip), Some(Fallback::FeltGraze));
                 }
             }
             return (PassOutcome::Grazed(at_tip), rescued);
         }
-        match Posture::tip(s) {
-            Some(tip) if s.contacts.iter().all(|c| c.face == Face::Tip) => {
-                (PassOutcome::Tip(tip), rescued)
-            }
-            _ => (self.side_or_miss(), rescued),
+        match tip_only(s) {
+            Some(tip) => (PassOutcome::Tip(tip), rescued),
+            None => (self.side_or_miss(), rescued),
         }
     }
 
@@ -199,4 +210,9 @@ impl Run<'_> {
                 PassOutcome::Side(Posture::sensed(s, c))
             })
     }
+}
+
+/// The tip's posture when the tip is all the probe touches.
+fn tip_only(s: &Sensors) -> Option<Posture> {
+    Posture::tip(s).filter(|_| s.contacts.iter().all(|c| c.face == Face::Tip))
 }

@@ -58,6 +58,20 @@ impl Run<'_> {
                 self.split(area, p, stack);
                 Rescue::Done
             }
+            Fallback::FlushClose => {
+                // Too narrow for a new point to stand clear of both ends, and a pass met the
+                // surface on the chord: what lies between the ends is the chord, within eps.
+                let Some(p) = entry.flush.filter(|_| area.width() < 2.0 * self.scale.eps) else {
+                    return Rescue::Nothing;
+                };
+                self.w1_axis.push(vec![p.contact]);
+                if let Some(on_surface) = p.surface {
+                    self.out.w1.push(vec![on_surface]);
+                }
+                self.out.w2.push([area.a, area.b]);
+                self.out.counters.flush_closures += 1;
+                Rescue::Done
+            }
             Fallback::EndTraces => {
                 if self.trace_from_ends(area, lid, stack) {
                     Rescue::Done
