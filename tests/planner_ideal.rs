@@ -169,7 +169,8 @@ fn the_tracing_cases_and_the_escape_occur_across_the_hand_made_and_some_random_w
 fn the_fast_approach_saves_insertion_time_and_changes_no_decision() {
     // On exact geometry a touch is the same at any speed, so flying the known-clear stretches
     // fast must leave every sensed point and decision as it was, and only cost less time.
-    let slow = Config::default();
+    let mut slow = Config::default();
+    slow.rig.approach_speed_mps = 0.0;
     let mut fast = Config::default();
     fast.rig.approach_speed_mps = 0.2;
     let mut saved = 0;

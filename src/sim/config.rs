@@ -90,8 +90,8 @@ pub struct RigConfig {
     /// Insertion speed of the end joint (the speed every touch is made at), m/s.
     pub insert_speed_mps: f64,
     /// Speed of an insertion's guarded fast approach (the stretch its caller knows to be
-    /// clear), m/s: 0 (the default) flies it at `insert_speed_mps` like the rest; otherwise at
-    /// least `insert_speed_mps` and at most [`MAX_APPROACH_SPEED_MPS`].
+    /// clear), m/s: 0 flies it at `insert_speed_mps` like the rest; otherwise (0.2, the default)
+    /// at least `insert_speed_mps` and at most [`MAX_APPROACH_SPEED_MPS`].
     pub approach_speed_mps: f64,
     /// How far an insertion backs off after its fast approach touched, before it comes in
     /// again at the insertion speed, metres.
@@ -157,7 +157,7 @@ impl Default for RigConfig {
             angle_kd_nms_per_rad: 0.2,
             tau0_nm: 0.3,
             insert_speed_mps: 0.05,
-            approach_speed_mps: 0.0,
+            approach_speed_mps: 0.2,
             approach_backoff_m: 0.005,
             trace_speed_mps: 0.1,
             swing_speed_radps: 0.6,
