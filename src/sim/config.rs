@@ -161,7 +161,7 @@ impl Default for RigConfig {
             approach_backoff_m: 0.005,
             trace_speed_mps: 0.1,
             swing_speed_radps: 0.6,
-            free_speed_mps: 0.3,
+            free_speed_mps: 0.5,
             probe_torque_nm: 0.05,
             free_turn_rad: 0.01,
             contact_preload_n: 0.5,
