@@ -61,7 +61,7 @@ impl Run<'_> {
             Fallback::FlushClose => {
                 // Too narrow for a new point to stand clear of both ends, and a pass met the
                 // surface on the chord: what lies between the ends is the chord, within eps.
-                let Some(p) = entry.flush.filter(|_| area.width() < 2.0 * self.scale.eps) else {
+                let Some(p) = flush_point(area, entry.flush, self.scale.eps) else {
                     return Rescue::Nothing;
                 };
                 self.w1_axis.push(vec![p.contact]);
@@ -119,5 +119,28 @@ impl Run<'_> {
             }
         }
         false
+    }
+}
+
+/// The touch that closes `area` by `flush-close`: the pass's touch on the chord's middle half,
+/// if the chord is shorter than two `eps`.
+fn flush_point(area: &Area, flush: Option<Posture>, eps: f64) -> Option<Posture> {
+    flush.filter(|_| area.width() < 2.0 * eps)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::v2;
+
+    #[test]
+    fn only_a_short_area_with_a_touch_on_its_chord_closes_flush() {
+        let touch = Some(Posture::new(v2(0.001, 0.2), v2(0.001, -0.02)));
+        let short = Area::lid(v2(0.0, -0.02), v2(0.0021, -0.02));
+        assert_eq!(flush_point(&short, touch, 0.002), touch);
+        assert_eq!(flush_point(&short, None, 0.002), None);
+        // Two eps and wider: room for a new point clear of both ends, so no closing on a touch.
+        let wide = Area::lid(v2(0.0, -0.02), v2(0.004, -0.02));
+        assert_eq!(flush_point(&wide, touch, 0.002), None);
     }
 }
