@@ -210,6 +210,15 @@ mod tests {
         }
     }
 
+    fn beyond_chord(family: PassFamily, on_lid: Vec2, aim: Vec2) -> PassLine {
+        PassLine {
+            family,
+            on_lid,
+            aim,
+            accept: Acceptance::BeyondChord,
+        }
+    }
+
     #[test]
     fn a_contact_beyond_the_chord_counts_and_one_short_of_it_does_not() {
         let a = area();
@@ -260,12 +269,7 @@ mod tests {
         let a = Area::lid(v2(0.2972, -0.0115), v2(0.2982, 0.0));
         // A line straight down through the chord's middle slides past A half a millimetre
         // away and meets the floor 38 mm below it: rounded the corner, not the area's.
-        let down = PassLine {
-            family: PassFamily::AboveChord,
-            on_lid: v2(0.2977, 0.0),
-            aim: v2(0.2977, -1.0),
-            accept: Acceptance::BeyondChord,
-        };
+        let down = beyond_chord(PassFamily::AboveChord, v2(0.2977, 0.0), v2(0.2977, -1.0));
         let floor = v2(0.2971, -0.0499);
         assert!(SCALE.rounded_an_end(&a, Segment::new(v2(0.2977, -0.0057), floor)));
         assert!(!SCALE.crossed_chord(&a, &down, floor));
@@ -273,12 +277,7 @@ mod tests {
         assert!(!SCALE.accepts_side(&a, &down, floor));
         // A line that enters through the chord and stays a diameter clear of A meets the
         // pocket past A: that counts.
-        let slanted = PassLine {
-            family: PassFamily::QuarterAims,
-            on_lid: v2(0.2877, 0.0),
-            aim: v2(0.3177, -0.02),
-            accept: Acceptance::BeyondChord,
-        };
+        let slanted = beyond_chord(PassFamily::QuarterAims, v2(0.2877, 0.0), v2(0.3177, -0.02));
         let under = v2(0.3327, -0.03);
         assert!(SCALE.crossed_chord(&a, &slanted, under));
         assert!(SCALE.accepts(&a, &slanted, under));
