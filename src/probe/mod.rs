@@ -67,7 +67,7 @@ pub struct MotionOutcome {
 }
 
 /// Free rotation of the probe about the end joint, from probing torques each way.
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct RotationFreedom {
     /// The probe turned counter-clockwise under a small counter-clockwise torque.
     pub ccw_free: bool,

@@ -64,10 +64,7 @@ impl Run<'_> {
                 let Some(p) = flush_point(area, entry.flush, self.scale.eps) else {
                     return Rescue::Nothing;
                 };
-                self.w1_axis.push(vec![p.contact]);
-                if let Some(on_surface) = p.surface {
-                    self.out.w1.push(vec![on_surface]);
-                }
+                self.know_point(p);
                 self.out.w2.push([area.a, area.b]);
                 self.out.counters.flush_closures += 1;
                 Rescue::Done

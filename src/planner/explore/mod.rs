@@ -185,13 +185,18 @@ impl Run<'_> {
         }
     }
 
-    /// Split `area` at `p` (a new known point) and queue both halves.
-    fn split(&mut self, area: &Area, p: Posture, stack: &mut Vec<Area>) {
+    /// Record `p` as a known point of the contour: in the planner's own (axis) contour, and in
+    /// `W1` when it was sensed on the surface (a felt touch's point stays the planner's).
+    fn know_point(&mut self, p: Posture) {
         self.w1_axis.push(vec![p.contact]);
-        // W1 holds sensed surface points only: a felt touch's split point stays the planner's.
         if let Some(on_surface) = p.surface {
             self.out.w1.push(vec![on_surface]);
         }
+    }
+
+    /// Split `area` at `p` (a new known point) and queue both halves.
+    fn split(&mut self, area: &Area, p: Posture, stack: &mut Vec<Area>) {
+        self.know_point(p);
         let (l, r) = area.split(p);
         self.push_area(r, stack);
         self.push_area(l, stack);
