@@ -221,6 +221,30 @@ fn rotation_freedom_reports_a_side_that_stops_the_turn() {
 }
 
 #[test]
+fn a_swing_held_short_of_its_angle_ends_blocked_not_on_the_timeout() {
+    // On the v-groove's left slope, pointing straight down: turning the tip left (clockwise)
+    // digs it into the slope, so a small swing that way settles short of its angle, held by the
+    // surface, before the turn counts as released from the contact it started in.
+    let (_, mut rig) = rig_over("v-groove");
+    let above = rig.arm().probe_m + 0.02;
+    rig.reset(v2(-0.05, above), -FRAC_PI_2).unwrap();
+    rig.insert(Insertion::slow(0.5));
+    let t0 = rig.sensors().time_s;
+    let out = rig.swing(Turn::Cw, 0.015);
+    let took = rig.sensors().time_s - t0;
+    assert_eq!(out.end, MotionEnd::Blocked, "turned {} rad", out.travelled);
+    assert!(out.travelled < 0.015 - 2e-3, "turned {} rad", out.travelled);
+    // Ended by the settle rule (at most half a second after the set point arrived), not by the
+    // primitive's timeout.
+    assert!(took < 1.0, "the swing took {took} s of simulated time");
+    // The same swing in free space gets there.
+    rig.reset(v2(-0.05, above + 0.05), -FRAC_PI_2).unwrap();
+    let out = rig.swing(Turn::Cw, 0.015);
+    assert_eq!(out.end, MotionEnd::Limit);
+    assert!((out.travelled - 0.015).abs() < 2e-3, "turned {}", out.travelled);
+}
+
+#[test]
 fn swing_turns_about_a_fixed_joint_until_contact() {
     let (_, mut rig) = rig_over("stepped-pit");
     let above = rig.arm().probe_m + 0.02;

@@ -11,7 +11,7 @@ use crate::probe::{
 
 /// Force at which a lagging set point counts as blocked, N.
 const BLOCK_FORCE_N: f64 = 20.0;
-/// Time the end joint gets to reach a set point that has stopped, seconds.
+/// Time the end joint (or the probe, turning) gets to reach a set point that has stopped, seconds.
 const SETTLE_S: f64 = 0.5;
 /// Force at which a joint that has settled short of an arrived set point counts as held back
 /// (blocked) rather than resting on a compliance offset, N. A tip pressed by the tracing torque
@@ -19,6 +19,8 @@ const SETTLE_S: f64 = 0.5;
 const ARRIVE_FORCE_N: f64 = 5.0;
 /// Joint speed below which a joint short of an arrived set point has settled, m/s.
 const SETTLED_MPS: f64 = 1e-3;
+/// Probe turning speed below which a probe short of an arrived set angle has settled, rad/s.
+const SETTLED_RADPS: f64 = 0.01;
 /// Least time after arrival before a settled joint is judged, seconds.
 const SETTLE_MIN_S: f64 = 0.02;
 /// Turn after which a swing's contacts count as new, radians.
@@ -258,7 +260,8 @@ impl Profile {
 
 impl Rig {
     /// Turn the probe about the held end joint towards `a0 + delta`; `stop_on_contact` ends the
-    /// turn at the first new contact.
+    /// turn at the first new contact. `Blocked`: the probe fell [`BLOCK_ANGLE_RAD`] behind the
+    /// turning set angle, or settled short of the arrived one (within [`SETTLE_S`]): a jam.
     fn turn(&mut self, delta: f64, stop_on_contact: bool) -> (MotionEnd, f64) {
         let s0 = self.sensors().clone();
         let (p0, a0) = (s0.joint_pos, s0.probe_angle());
@@ -267,6 +270,7 @@ impl Rig {
         let timeout = self.steps_for(self.config().primitive_timeout_s);
         let sign = delta.signum();
         let mut a = 0.0f64;
+        let mut arrived_s = 0.0;
         for _ in 0..timeout {
             a = (a + w * dt).min(delta.abs());
             self.step(Command {
@@ -283,8 +287,18 @@ impl Rig {
             if a - turned > BLOCK_ANGLE_RAD {
                 return (MotionEnd::Blocked, turned.abs());
             }
-            if a >= delta.abs() && (a - turned).abs() < 2e-3 {
-                return (MotionEnd::Limit, turned.abs());
+            if a >= delta.abs() {
+                if (a - turned).abs() < 2e-3 {
+                    return (MotionEnd::Limit, turned.abs());
+                }
+                // The set angle has arrived and the probe rests short of it: held back (a tip
+                // pressed on the surface it started from, friction holding it), a jam.
+                arrived_s += dt;
+                let spin: f64 = s.joint_speeds.iter().sum();
+                let settled = arrived_s >= SETTLE_MIN_S && spin.abs() < SETTLED_RADPS;
+                if settled || arrived_s > SETTLE_S {
+                    return (MotionEnd::Blocked, turned.abs());
+                }
             }
         }
         let turned = wrap_pi(self.sensors().probe_angle() - a0).abs();
