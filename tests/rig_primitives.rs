@@ -241,7 +241,11 @@ fn a_swing_held_short_of_its_angle_ends_blocked_not_on_the_timeout() {
     rig.reset(v2(-0.05, above + 0.05), -FRAC_PI_2).unwrap();
     let out = rig.swing(Turn::Cw, 0.015);
     assert_eq!(out.end, MotionEnd::Limit);
-    assert!((out.travelled - 0.015).abs() < 2e-3, "turned {}", out.travelled);
+    assert!(
+        (out.travelled - 0.015).abs() < 2e-3,
+        "turned {}",
+        out.travelled
+    );
 }
 
 #[test]
