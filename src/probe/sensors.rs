@@ -80,4 +80,9 @@ impl Sensors {
     pub fn probe_angle(&self) -> f64 {
         self.probe_dir.y.atan2(self.probe_dir.x)
     }
+    /// How fast the probe turns, rad/s (counter-clockwise positive): the sum of the joint speeds
+    /// of the planar arm.
+    pub fn probe_rate_radps(&self) -> f64 {
+        self.joint_speeds.iter().sum()
+    }
 }

@@ -206,7 +206,7 @@ impl Tape {
             })
             .collect();
         // The tip's speed by forward kinematics from the joint sensors.
-        let w: f64 = s.joint_speeds.iter().sum();
+        let w = s.probe_rate_radps();
         let tip_len = s.tip().map(|c| c.s_m).unwrap_or(0.0);
         let perp = Vec2::new(-s.probe_dir.y, s.probe_dir.x);
         let slip = (s.joint_vel + perp * (w * tip_len)).norm();

@@ -294,8 +294,8 @@ impl Rig {
                 // The set angle has arrived and the probe rests short of it: held back (a tip
                 // pressed on the surface it started from, friction holding it), a jam.
                 arrived_s += dt;
-                let spin: f64 = s.joint_speeds.iter().sum();
-                let settled = arrived_s >= SETTLE_MIN_S && spin.abs() < SETTLED_RADPS;
+                let settled =
+                    arrived_s >= SETTLE_MIN_S && s.probe_rate_radps().abs() < SETTLED_RADPS;
                 if settled || arrived_s > SETTLE_S {
                     return (MotionEnd::Blocked, turned.abs());
                 }
@@ -367,10 +367,9 @@ impl Probe for Rig {
                     target_vel: Vec2::zeros(),
                     end: EndGoal::Angle(a0),
                 });
-                let spin: f64 = s.joint_speeds.iter().sum();
                 if k + 1 >= RESTORE_MIN_STEPS
                     && wrap_pi(s.probe_angle() - a0).abs() < RESTORED_RAD
-                    && spin.abs() < RESTORED_RADPS
+                    && s.probe_rate_radps().abs() < RESTORED_RADPS
                 {
                     break;
                 }
