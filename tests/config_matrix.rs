@@ -147,10 +147,25 @@ fn refused_configurations_run_anyway_still_tell_the_truth() {
     assert_true_status(&r, "underdamped compliant drive");
     assert_eq!(r.status, RunStatus::Incomplete);
     assert_eq!(r.reason, Some(Reason::PrimitiveTimeout));
+    assert!(r.primitive_timeouts > 0, "the record counts the timeouts");
     assert_eq!(r.metrics.w3_length_m, 0.0, "failed motions are not W3");
     let mut coarse = Config::default();
     coarse.rig.dt_s = 0.004;
     let r = physics("v-groove", coarse);
     assert_true_status(&r, "dt 4 ms");
     assert_eq!(r.metrics.w3_length_m, 0.0, "failed motions are not W3");
+}
+
+#[test]
+fn the_record_counts_primitives_that_time_out() {
+    // At the defaults nothing on v-groove waits out its budget; with a 50 ms budget per
+    // primitive the first insertions do, and the record says how many.
+    let r = physics("v-groove", Config::default());
+    assert_eq!(r.status, RunStatus::Complete);
+    assert_eq!(r.primitive_timeouts, 0);
+    let mut short = Config::default();
+    short.rig.primitive_timeout_s = 0.05;
+    let r = physics("v-groove", short);
+    assert_eq!(r.reason, Some(Reason::PrimitiveTimeout));
+    assert!(r.primitive_timeouts > 0, "{r:?}");
 }

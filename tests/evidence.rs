@@ -123,6 +123,8 @@ fn free_moves_that_time_out_are_not_w3() {
     assert!(injected > 0);
     assert_undecided(&out, Reason::PrimitiveTimeout);
     assert_eq!(out.counters.insertions, 0);
+    // The timeout counter counts every one of them.
+    assert_eq!(out.counters.timeouts, injected as u64);
 }
 
 #[test]
@@ -148,6 +150,13 @@ fn insertions_that_time_out_or_block_are_not_w3() {
         let (out, injected) = explore_with("fig17-pit", fault, &PlannerConfig::default());
         assert!(injected > 0);
         assert_undecided(&out, reason);
+        // Only the timeouts count as timeouts.
+        let timeouts = if end == MotionEnd::Timeout {
+            injected
+        } else {
+            0
+        };
+        assert_eq!(out.counters.timeouts, timeouts as u64);
     }
 }
 
@@ -157,6 +166,7 @@ fn failures_midway_leave_what_was_found_and_claim_no_more_w3() {
     let (clean, injected) = explore_with("fig18-complex", NONE, &cfg);
     assert_eq!(injected, 0);
     assert_eq!((clean.status, clean.reason), (Status::Complete, None));
+    assert_eq!(clean.counters.timeouts, 0, "no primitive timed out");
     let fault = Fault {
         moves: Some(MotionEnd::Timeout),
         moves_ok: 60,

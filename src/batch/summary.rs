@@ -58,6 +58,11 @@ pub struct Summary {
     pub insertions_mean: f64,
     /// See `insertions_mean`.
     pub insertions_p50: f64,
+    /// Primitive motions that ran out of `rig.primitive_timeout_s`, per run (mean), and the runs
+    /// with any.
+    pub timeouts_mean: f64,
+    /// See `timeouts_mean`.
+    pub runs_with_timeouts: u64,
     /// Simulated time per run (mean), seconds.
     pub sim_time_mean_s: f64,
     /// Simulated time per run (median), seconds.
@@ -185,6 +190,8 @@ impl Summary {
             stick_slip_mean: mean(&col(|r| r.stick_slip_events as f64)),
             insertions_mean: mean(&insertions),
             insertions_p50: percentile(&insertions, 0.5),
+            timeouts_mean: mean(&col(|r| r.primitive_timeouts as f64)),
+            runs_with_timeouts: records.iter().filter(|r| r.primitive_timeouts > 0).count() as u64,
             sim_time_mean_s: mean(&sim),
             sim_time_p50_s: percentile(&sim, 0.5),
             sim_time_per_m_p50_s: percentile(
@@ -209,7 +216,7 @@ impl Summary {
 
 impl fmt::Display for Summary {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let rows: [(&str, String); 13] = [
+        let rows: [(&str, String); 14] = [
             (
                 "runs",
                 format!(
@@ -276,6 +283,13 @@ impl fmt::Display for Summary {
                 format!(
                     "mean {:.1}  median {:.0} per run",
                     self.insertions_mean, self.insertions_p50
+                ),
+            ),
+            (
+                "timeouts",
+                format!(
+                    "{:.2} per run, in {} runs (primitives that ran out of `primitive_timeout_s`)",
+                    self.timeouts_mean, self.runs_with_timeouts
                 ),
             ),
             (

@@ -109,6 +109,9 @@ pub struct RunRecord {
     /// Every primitive motion, rotation-freedom probes included.
     #[serde(default)]
     pub primitives: u64,
+    /// Primitive motions that ran out of `rig.primitive_timeout_s` (0 for the naive baseline).
+    #[serde(default)]
+    pub primitive_timeouts: u64,
     /// How often each tracing case occurred (`"1"`, `"2-1"`, `"2-2"`, `"2-3"`, `"3"`, `"4"`).
     #[serde(default)]
     pub cases: CaseCounts,

@@ -200,6 +200,7 @@ fn run(
         escapes: 0,
         areas_registered: 0,
         primitives: 0,
+        primitive_timeouts: 0,
         cases: Default::default(),
         found_by: Default::default(),
         time_by_primitive: Default::default(),
@@ -310,6 +311,7 @@ fn run(
     record.escapes = c.escapes;
     record.areas_registered = c.areas_registered;
     record.primitives = c.primitives;
+    record.primitive_timeouts = c.timeouts;
     record.cases = exp.cases;
     record.found_by = exp.found_by.clone();
     record.time_by_primitive = exp.time;

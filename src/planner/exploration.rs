@@ -31,6 +31,9 @@ pub struct PlannerCounters {
     pub traces: u64,
     /// Every primitive motion, rotation-freedom probes included (what the budget counts).
     pub primitives: u64,
+    /// Primitive motions that ran out of their simulated-time budget (`rig.primitive_timeout_s`,
+    /// ending `Timeout`): time spent waiting, not sensing. 0 for the naive baseline.
+    pub timeouts: u64,
     /// Infinite-loop escapes.
     pub escapes: u64,
     /// Areas registered (beyond the initial lids).

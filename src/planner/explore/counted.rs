@@ -5,8 +5,8 @@ use super::super::exploration::PlannerCounters;
 use super::super::primitive_time::PrimitiveTime;
 use crate::geometry::Vec2;
 use crate::probe::{
-    ArmGeometry, Insertion, MotionOutcome, Probe, RotationFreedom, Sensors, TraceCommand,
-    TraceControl, Turn,
+    ArmGeometry, Insertion, MotionEnd, MotionOutcome, Probe, RotationFreedom, Sensors,
+    TraceCommand, TraceControl, Turn,
 };
 
 /// A [`Probe`] that counts what passes through it.
@@ -36,6 +36,9 @@ impl<'a> Counted<'a> {
 
     fn moved(&mut self, out: MotionOutcome) -> MotionOutcome {
         self.counts.primitives += 1;
+        if out.end == MotionEnd::Timeout {
+            self.counts.timeouts += 1;
+        }
         let s = self.inner.sensors();
         let tip = s.joint_pos + s.probe_dir * self.inner.arm().probe_m;
         self.postures.push((s.joint_pos, tip));

@@ -94,6 +94,7 @@ pub fn explore(
     out.counters.swings = c.swings;
     out.counters.traces = c.traces;
     out.counters.primitives = c.primitives;
+    out.counters.timeouts = c.timeouts;
     out.counters.motion_failures = run.evidence.failures();
     out.postures = std::mem::take(&mut run.probe.postures);
     out.time = run.probe.time;
