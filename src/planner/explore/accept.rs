@@ -52,7 +52,7 @@ impl Scale {
     /// thing it meets beyond the chord is the contour.
     pub fn crossed_chord(&self, area: &Area, line: &PassLine, p: Vec2) -> bool {
         let d = area.b - area.a;
-        let below = -cross(d, p - area.a) / d.norm();
+        let below = -chord_frame(area, p).across;
         if below <= -self.chord_tol_m || self.same(p, area.a) || self.same(p, area.b) {
             return false;
         }
@@ -73,9 +73,7 @@ impl Scale {
     /// An end is a sensed point a radius off the surface, so such a probe may have touched the
     /// corner there and slid round it: what it met lies past the corner, not between the ends.
     pub fn rounded_an_end(&self, area: &Area, path: Segment) -> bool {
-        let d = area.b - area.a;
-        let len = d.norm();
-        let along = (path.b - area.a).dot(&d) / len;
+        let ChordFrame { along, len, .. } = chord_frame(area, path.b);
         (along < 0.0 && path.distance_to(area.a) < self.graze_m)
             || (along > len && path.distance_to(area.b) < self.graze_m)
     }
@@ -83,9 +81,7 @@ impl Scale {
     /// Whether `p` lies between the perpendiculars to the chord at its ends, and is not an end:
     /// a contour bulging over its chord is met before the chord, but still between its ends.
     pub fn between_ends(&self, area: &Area, p: Vec2) -> bool {
-        let d = area.b - area.a;
-        let len = d.norm();
-        let along = (p - area.a).dot(&d) / len;
+        let ChordFrame { along, len, .. } = chord_frame(area, p);
         along > 0.0 && along < len && !self.same(p, area.a) && !self.same(p, area.b)
     }
 
@@ -124,22 +120,16 @@ impl Scale {
     /// Whether `p` lies on the chord (within `chord_tol_m` of it) in its middle half: the
     /// surface there is flush with the chord.
     pub fn on_chord_middle(&self, area: &Area, p: Vec2) -> bool {
-        let d = area.b - area.a;
-        let len = d.norm();
-        let along = (p - area.a).dot(&d) / len;
-        let off = cross(d, p - area.a).abs() / len;
-        off < self.chord_tol_m && (0.25 * len..=0.75 * len).contains(&along)
+        let ChordFrame { along, across, len } = chord_frame(area, p);
+        across.abs() < self.chord_tol_m && (0.25 * len..=0.75 * len).contains(&along)
     }
 
     /// Whether `p` lies on the chord's own line past one of its ends (within `same_m` of the
     /// line, farther than `same_m` beyond the end): the surface the chord lies along, continuing
     /// past that end, not the area's contour between the ends.
     pub fn past_an_end_on_the_line(&self, area: &Area, p: Vec2) -> bool {
-        let d = area.b - area.a;
-        let len = d.norm();
-        let along = (p - area.a).dot(&d) / len;
-        let off = cross(d, p - area.a).abs() / len;
-        off < self.same_m && (along < -self.same_m || along > len + self.same_m)
+        let ChordFrame { along, across, len } = chord_frame(area, p);
+        across.abs() < self.same_m && (along < -self.same_m || along > len + self.same_m)
     }
 
     /// Whether `p` is one of the lid's ends: a known point of the contour that no area below the
@@ -179,6 +169,26 @@ impl Scale {
             && along < len + self.eps
             && !self.same(p, area.a)
             && !self.same(p, area.b)
+    }
+}
+
+/// A point in the frame of an area's chord `A → B`.
+struct ChordFrame {
+    /// Distance along the chord from `A`, metres.
+    along: f64,
+    /// Signed distance from the chord's line, positive to the left of `A → B`, metres.
+    across: f64,
+    /// The chord's length, metres.
+    len: f64,
+}
+
+fn chord_frame(area: &Area, p: Vec2) -> ChordFrame {
+    let d = area.b - area.a;
+    let len = d.norm();
+    ChordFrame {
+        along: (p - area.a).dot(&d) / len,
+        across: cross(d, p - area.a) / len,
+        len,
     }
 }
 
