@@ -4,7 +4,9 @@
 mod common;
 
 use pullsense::geometry::{point_in_polygon, v2};
-use pullsense::probe::{Face, Insertion, MotionEnd, Probe, TraceCommand, TraceControl, Turn};
+use pullsense::probe::{
+    Face, Insertion, MotionEnd, Probe, TraceCommand, TraceControl, Turn, WAYPOINT_M,
+};
 use pullsense::sim::{Rig, RigConfig};
 use rand::{RngExt, SeedableRng};
 use std::f64::consts::FRAC_PI_2;
@@ -159,8 +161,13 @@ fn rotation_freedom_tells_a_concave_point_from_a_slope() {
     rig.reset((a + b) * 0.5 + v2(0.0, above), -FRAC_PI_2)
         .unwrap();
     rig.insert(Insertion::slow(0.5));
+    let t0 = rig.sensors().time_s;
     let f = rig.rotation_freedom();
     assert!(!f.ccw_free && !f.cw_free, "at the V's bottom: {f:?}");
+    // Held both ways: each way ends once the probe rests under the torque, not after the
+    // 0.15 s a slow free turn may take (0.3 s of torque alone, before any turning back).
+    let took = rig.sensors().time_s - t0;
+    assert!(took < 0.25, "the held probe took {took} s");
     // On the left slope, pointing straight down: turning the tip left (clockwise) digs into the
     // slope; turning it right (counter-clockwise) lifts it off.
     rig.reset(v2(-0.05, above), -FRAC_PI_2).unwrap();
@@ -314,6 +321,35 @@ fn move_free_reaches_its_goal_without_touching() {
     let out = rig.move_free(0.03, goal, -FRAC_PI_2 - 0.3);
     assert_eq!(out.end, MotionEnd::Limit, "{:?}", out.end);
     assert!((rig.sensors().joint_pos - goal).norm() < 1e-3);
+}
+
+#[test]
+fn move_through_passes_its_waypoint_without_coming_to_rest() {
+    let goal = |rig: &Rig| v2(0.1, rig.arm().probe_m + 0.07);
+    let run = |through: bool| {
+        let (_, mut rig) = rig_over("round-bowl");
+        let above = rig.arm().probe_m + 0.02;
+        rig.reset(v2(0.0, above), -FRAC_PI_2).unwrap();
+        let (g, t0) = (goal(&rig), rig.sensors().time_s);
+        let out = if through {
+            rig.move_through(0.0, g, -FRAC_PI_2 - 0.3)
+        } else {
+            rig.move_free(0.0, g, -FRAC_PI_2 - 0.3)
+        };
+        assert_eq!(out.end, MotionEnd::Limit, "{:?}", out.end);
+        let s = rig.sensors();
+        ((s.joint_pos - g).norm(), s.joint_vel.norm(), s.time_s - t0)
+    };
+    let (rest_off, rest_speed, rest_s) = run(false);
+    let (pass_off, pass_speed, pass_s) = run(true);
+    println!(
+        "rest: {rest_off:.5} m off, {rest_speed:.4} m/s, {rest_s:.3} s; pass: {pass_off:.5} m off, {pass_speed:.4} m/s, {pass_s:.3} s"
+    );
+    assert!(rest_off < 5e-4 && rest_speed < 5e-3);
+    assert!(pass_off < WAYPOINT_M);
+    // The waypoint is passed while the arm still moves, before it would have come to rest.
+    assert!(pass_speed > rest_speed, "{pass_speed} against {rest_speed}");
+    assert!(pass_s < rest_s - 0.02, "{pass_s} s against {rest_s} s");
 }
 
 fn scripted_log() -> Vec<String> {

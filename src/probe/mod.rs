@@ -147,6 +147,14 @@ impl Insertion {
     }
 }
 
+/// How close the end joint must come to a waypoint of [`Probe::move_through`], metres: the
+/// arm may still be moving, and it may overshoot by about as much, which the planner's clearance
+/// above the lid's line (1 cm at the defaults) absorbs.
+pub const WAYPOINT_M: f64 = 2e-3;
+/// How close the probe must turn to a waypoint's angle, radians (2 mm at the tip of a 0.2 m
+/// probe).
+pub const WAYPOINT_RAD: f64 = 0.01;
+
 /// A probe that a planner can drive: primitive motions in, sensor readings out.
 ///
 /// Every motion is bounded in (simulated) time and returns an outcome; none may panic on any
@@ -176,4 +184,11 @@ pub trait Probe {
     /// Retract along the probe axis by `retract_m`, then move through free space to put the end
     /// joint at `joint` with the probe at `angle_rad`, touching nothing.
     fn move_free(&mut self, retract_m: f64, joint: Vec2, angle_rad: f64) -> MotionOutcome;
+    /// [`Probe::move_free`] to a waypoint that another free move continues from: it ends as the
+    /// end joint passes `joint` (within [`WAYPOINT_M`] and [`WAYPOINT_RAD`]), without waiting
+    /// for the arm to come to rest there. A backend whose moves never need settling keeps the
+    /// default, which is [`Probe::move_free`].
+    fn move_through(&mut self, retract_m: f64, joint: Vec2, angle_rad: f64) -> MotionOutcome {
+        self.move_free(retract_m, joint, angle_rad)
+    }
 }

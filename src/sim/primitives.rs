@@ -6,7 +6,7 @@ use super::controller::{Command, EndGoal};
 use crate::geometry::{Vec2, wrap_pi};
 use crate::probe::{
     ArmGeometry, Insertion, MotionEnd, MotionOutcome, Probe, RotationFreedom, Sensors,
-    TraceCommand, TraceControl, Turn,
+    TraceCommand, TraceControl, Turn, WAYPOINT_M, WAYPOINT_RAD,
 };
 
 /// Force at which a lagging set point counts as blocked, N.
@@ -38,6 +38,9 @@ const RESTORED_RAD: f64 = 1e-3;
 const RESTORED_RADPS: f64 = 0.05;
 /// ... and at least this many steps after the probing torque ended.
 const RESTORE_MIN_STEPS: u64 = 10;
+/// Time under the probing torque after which a rotation-freedom probe at rest, less than half
+/// its turn from the start, is held, seconds (a free probe turns `free_turn_rad` in 15-40 ms).
+const HELD_AFTER_S: f64 = 0.05;
 /// Steps in a row the touch must hold to end the preload.
 const PRELOAD_STEADY_STEPS: usize = 10;
 
@@ -345,15 +348,25 @@ impl Probe for Rig {
         let need = self.config().free_turn_rad;
         let mut free = [false; 2];
         let mut blocked = None;
+        let judge_after = self.steps_for(HELD_AFTER_S);
         for (k, sign) in [1.0, -1.0].into_iter().enumerate() {
-            for _ in 0..self.steps_for(0.15) {
-                self.step(Command {
+            for step in 0..self.steps_for(0.15) {
+                let s = self.step(Command {
                     target: p0,
                     target_vel: Vec2::zeros(),
                     end: EndGoal::Torque(sign * tau),
                 });
-                if wrap_pi(Rig::sensors(self).probe_angle() - a0) * sign >= need {
+                let turned = wrap_pi(s.probe_angle() - a0) * sign;
+                if turned >= need {
                     free[k] = true;
+                    break;
+                }
+                // Held: at rest under the torque, well short of the turn (a free probe has
+                // turned it by then).
+                if step + 1 >= judge_after
+                    && turned < 0.5 * need
+                    && s.probe_rate_radps().abs() < SETTLED_RADPS
+                {
                     break;
                 }
             }
@@ -402,6 +415,35 @@ impl Probe for Rig {
     }
 
     fn move_free(&mut self, retract_m: f64, joint: Vec2, angle_rad: f64) -> MotionOutcome {
+        self.free_motion(retract_m, joint, angle_rad, Arrival::Rest)
+    }
+
+    fn move_through(&mut self, retract_m: f64, joint: Vec2, angle_rad: f64) -> MotionOutcome {
+        self.free_motion(retract_m, joint, angle_rad, Arrival::Pass)
+    }
+}
+
+/// How a free move ends once its set point has arrived.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Arrival {
+    /// The arm comes to rest at the goal (within 0.5 mm and 2 mrad, slower than 5 mm/s): what a
+    /// sensing motion starts from.
+    Rest,
+    /// The end joint passes the goal (within [`WAYPOINT_M`] and [`WAYPOINT_RAD`]), still moving:
+    /// a waypoint another free move continues from.
+    Pass,
+}
+
+impl Rig {
+    /// [`Probe::move_free`] and [`Probe::move_through`]: retract, then drive the set point
+    /// straight to `joint` and `angle_rad` at the free speed, then wait for `arrival`.
+    fn free_motion(
+        &mut self,
+        retract_m: f64,
+        joint: Vec2,
+        angle_rad: f64,
+        arrival: Arrival,
+    ) -> MotionOutcome {
         let s0 = Rig::sensors(self).clone();
         let speed = self.config().free_speed_mps;
         let a0 = s0.probe_angle();
@@ -463,10 +505,15 @@ impl Probe for Rig {
                     end = MotionEnd::Contact;
                     break;
                 }
-                if (s.joint_pos - joint).norm() < 5e-4
-                    && wrap_pi(s.probe_angle() - angle_rad).abs() < 2e-3
-                    && s.joint_vel.norm() < 5e-3
-                {
+                let (off, turn) = (
+                    (s.joint_pos - joint).norm(),
+                    wrap_pi(s.probe_angle() - angle_rad).abs(),
+                );
+                let arrived = match arrival {
+                    Arrival::Rest => off < 5e-4 && turn < 2e-3 && s.joint_vel.norm() < 5e-3,
+                    Arrival::Pass => off < WAYPOINT_M && turn < WAYPOINT_RAD,
+                };
+                if arrived {
                     settled = true;
                     break;
                 }

@@ -124,6 +124,16 @@ impl Scale {
         across.abs() < self.chord_tol_m && (0.25 * len..=0.75 * len).contains(&along)
     }
 
+    /// Whether a touch at `p` on the chord's middle half leaves the tip no way into `area`: the
+    /// stretches of the chord on either side of it are both narrower than the probe's diameter,
+    /// so whatever the contour does behind them, the round tip cannot pass between `p` and an
+    /// end, and the surface it can touch there lies within a radius of the chord.
+    pub fn shuts(&self, area: &Area, p: Vec2) -> bool {
+        self.on_chord_middle(area, p)
+            && (p - area.a).norm() < self.graze_m
+            && (p - area.b).norm() < self.graze_m
+    }
+
     /// Whether `p` lies on the chord's own line past one of its ends (within `same_m` of the
     /// line, farther than `same_m` beyond the end): the surface the chord lies along, continuing
     /// past that end, not the area's contour between the ends.

@@ -92,6 +92,13 @@ impl Run<'_> {
                     }
                 }
             }
+            // A touch on the chord that shuts the area: no other line can find a way in.
+            if found
+                .flush
+                .is_some_and(|p| self.scale.shuts(area, p.contact))
+            {
+                break;
+            }
             if self.over_budget() {
                 break;
             }

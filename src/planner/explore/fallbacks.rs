@@ -6,6 +6,7 @@ use super::super::area::{Area, Destination, Posture, v_side};
 use super::super::config::Fallback;
 use super::super::tracing::pulling_directions;
 use super::Run;
+use super::accept::Scale;
 use super::cases::Leg;
 use super::entry::EntryResult;
 use super::motion::{Line, Touch};
@@ -61,7 +62,7 @@ impl Run<'_> {
             Fallback::FlushClose => {
                 // Too narrow for a new point to stand clear of both ends, and a pass met the
                 // surface on the chord: what lies between the ends is the chord, within eps.
-                let Some(p) = flush_point(area, entry.flush, self.scale.eps) else {
+                let Some(p) = flush_point(area, entry.flush, &self.scale) else {
                     return Rescue::Nothing;
                 };
                 self.know_point(p);
@@ -120,24 +121,48 @@ impl Run<'_> {
 }
 
 /// The touch that closes `area` by `flush-close`: the pass's touch on the chord's middle half,
-/// if the chord is shorter than two `eps`.
-fn flush_point(area: &Area, flush: Option<Posture>, eps: f64) -> Option<Posture> {
-    flush.filter(|_| area.width() < 2.0 * eps)
+/// if the chord is shorter than two `eps` or the touch shuts the area ([`Scale::shuts`]).
+fn flush_point(area: &Area, flush: Option<Posture>, scale: &Scale) -> Option<Posture> {
+    flush.filter(|f| area.width() < 2.0 * scale.eps || scale.shuts(area, f.contact))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::geometry::v2;
+    use crate::planner::config::PlannerConfig;
 
     #[test]
     fn only_a_short_area_with_a_touch_on_its_chord_closes_flush() {
+        // eps 2 mm, a 1 mm probe radius.
+        let scale = Scale::new(&PlannerConfig::default(), 0.002, 0.001);
         let touch = Some(Posture::new(v2(0.001, 0.2), v2(0.001, -0.02)));
         let short = Area::lid(v2(0.0, -0.02), v2(0.0021, -0.02));
-        assert_eq!(flush_point(&short, touch, 0.002), touch);
-        assert_eq!(flush_point(&short, None, 0.002), None);
-        // Two eps and wider: room for a new point clear of both ends, so no closing on a touch.
+        assert_eq!(flush_point(&short, touch, &scale), touch);
+        assert_eq!(flush_point(&short, None, &scale), None);
+        // Two eps and wider: room for a new point clear of both ends, so no closing on a touch
+        // (the stretch beyond the touch, 3 mm, is wider than the tip).
         let wide = Area::lid(v2(0.0, -0.02), v2(0.004, -0.02));
-        assert_eq!(flush_point(&wide, touch, 0.002), None);
+        assert_eq!(flush_point(&wide, touch, &scale), None);
+    }
+
+    #[test]
+    fn a_touch_that_leaves_no_gap_the_tip_fits_shuts_the_area_at_any_eps() {
+        // eps 1 mm, so a 3 mm chord is wider than two eps; the tip is 2 mm across.
+        let scale = Scale::new(&PlannerConfig::default(), 0.001, 0.001);
+        let area = Area::lid(v2(0.0, -0.02), v2(0.003, -0.02));
+        let at = |x: f64| Posture::new(v2(x, 0.2), v2(x, -0.02));
+        // In the middle: 1.5 mm either side, too narrow for the tip.
+        assert!(scale.shuts(&area, at(0.0015).contact));
+        assert_eq!(
+            flush_point(&area, Some(at(0.0015)), &scale),
+            Some(at(0.0015))
+        );
+        // Off the middle: 2.2 mm on one side, room for the tip.
+        assert!(!scale.shuts(&area, at(0.0008).contact));
+        assert_eq!(flush_point(&area, Some(at(0.0008)), &scale), None);
+        // Not on the chord: no evidence of anything.
+        let off = Posture::new(v2(0.0015, 0.2), v2(0.0015, -0.025));
+        assert!(!scale.shuts(&area, off.contact));
     }
 }

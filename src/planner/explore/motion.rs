@@ -78,7 +78,7 @@ impl Run<'_> {
             let retract = rungs[attempt.min(rungs.len() - 1)];
             let after = s.joint_pos - s.probe_dir * retract;
             let high = after + up * (l + clear - height(after)).max(0.0);
-            let end = self.probe.move_free(retract, high, s.probe_angle()).end;
+            let end = self.probe.move_through(retract, high, s.probe_angle()).end;
             // Only the last rung's failure counts: a later one may succeed.
             failed = (end != MotionEnd::Limit).then_some(end);
             if failed.is_none() {
@@ -103,9 +103,11 @@ impl Run<'_> {
                 failed.get_or_insert(end);
             }
         };
-        moved(self.probe.move_free(0.0, over, angle).end);
+        // The waypoints are passed, not rested at: only the goal, where a sensing motion starts,
+        // is settled.
+        moved(self.probe.move_through(0.0, over, angle).end);
         if (entry - joint).norm() > 1e-9 {
-            moved(self.probe.move_free(0.0, entry, angle).end);
+            moved(self.probe.move_through(0.0, entry, angle).end);
         }
         moved(self.probe.move_free(0.0, joint, angle).end);
         failed.map_or(Ok(()), Err)
