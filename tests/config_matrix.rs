@@ -69,11 +69,11 @@ const CORNERS: &[(&str, &str)] = &[
     ("tau0 3", "[rig]\ntau0_nm = 3.0"),
     (
         "slow speeds",
-        "[rig]\ninsert_speed_mps = 0.01\ntrace_speed_mps = 0.02\nswing_speed_radps = 0.2\nfree_speed_mps = 0.1",
+        "[rig]\ninsert_speed_mps = 0.01\ntrace_speed_mps = 0.02\nswing_speed_radps = 0.2\nfree_speed_mps = 0.1\ncruise_speed_mps = 0.1",
     ),
     (
         "fast speeds",
-        "[rig]\ninsert_speed_mps = 0.2\ntrace_speed_mps = 0.3\nswing_speed_radps = 2.0\nfree_speed_mps = 1.0\napproach_speed_mps = 0.2",
+        "[rig]\ninsert_speed_mps = 0.2\ntrace_speed_mps = 0.3\nswing_speed_radps = 2.0\nfree_speed_mps = 1.0\ncruise_speed_mps = 1.0\napproach_speed_mps = 0.2",
     ),
 ];
 
@@ -123,6 +123,8 @@ fn values_outside_the_envelope_are_refused_naming_the_field() {
         ("[rig]\ntrace_speed_mps = 1.0", "rig.trace_speed_mps"),
         ("[rig]\napproach_speed_mps = 0.5", "rig.approach_speed_mps"),
         ("[rig]\napproach_speed_mps = 0.02", "rig.approach_speed_mps"),
+        ("[rig]\ncruise_speed_mps = 2.0", "rig.cruise_speed_mps"),
+        ("[rig]\ncruise_speed_mps = 0.0", "rig.cruise_speed_mps"),
         ("[planner.motion]\nslow_zone_m = 0.0", "motion.slow_zone_m"),
     ] {
         let e = Config::from_toml_str(text, "c.toml")

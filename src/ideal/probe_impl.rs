@@ -387,6 +387,26 @@ impl Probe for IdealProbe {
     }
 
     fn move_free(&mut self, retract_m: f64, joint: Vec2, angle_rad: f64) -> MotionOutcome {
+        let speed = self.cfg.free_speed_mps;
+        self.free_motion(retract_m, joint, angle_rad, speed)
+    }
+
+    fn cruise(&mut self, joint: Vec2, angle_rad: f64) -> MotionOutcome {
+        let speed = self.cfg.cruise_speed_mps;
+        self.free_motion(0.0, joint, angle_rad, speed)
+    }
+}
+
+impl IdealProbe {
+    /// A free move, timed as the joint moving at `speed_mps` (and the turn no faster than moves
+    /// the tip at it).
+    fn free_motion(
+        &mut self,
+        retract_m: f64,
+        joint: Vec2,
+        angle_rad: f64,
+        speed_mps: f64,
+    ) -> MotionOutcome {
         let len = self.arm.probe_m;
         let back = self.joint - unit(self.angle) * retract_m;
         let retracted = (back, self.angle);
@@ -398,7 +418,7 @@ impl Probe for IdealProbe {
         }
         let turn = wrap_pi(angle_rad - self.angle);
         let retract_s = retract_m / self.cfg.free_speed_mps;
-        let move_s = self.cfg.free_move_s((joint - back).norm(), turn, len);
+        let move_s = self.cfg.move_s((joint - back).norm(), turn, len, speed_mps);
         self.joint = joint;
         self.angle = angle_rad;
         self.advance_time(retract_s + move_s);

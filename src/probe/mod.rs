@@ -191,4 +191,10 @@ pub trait Probe {
     fn move_through(&mut self, retract_m: f64, joint: Vec2, angle_rad: f64) -> MotionOutcome {
         self.move_free(retract_m, joint, angle_rad)
     }
+    /// Cruise: [`Probe::move_through`] without a retract to a waypoint that the caller keeps,
+    /// with the straight way to it, wholly above everything the probe could touch, so a backend
+    /// may fly it faster than a free move near the surface.
+    fn cruise(&mut self, joint: Vec2, angle_rad: f64) -> MotionOutcome {
+        self.move_through(0.0, joint, angle_rad)
+    }
 }

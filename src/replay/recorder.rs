@@ -118,6 +118,15 @@ impl Probe for Recorder<'_> {
             p.move_free(retract_m, joint, angle_rad)
         })
     }
+    fn cruise(&mut self, joint: Vec2, angle_rad: f64) -> MotionOutcome {
+        let detail = format!(
+            "cruise to ({:.3}, {:.3}) at {:.1}°",
+            joint.x,
+            joint.y,
+            angle_rad.to_degrees()
+        );
+        self.motion("move_free", detail, |p| p.cruise(joint, angle_rad))
+    }
     fn move_through(&mut self, retract_m: f64, joint: Vec2, angle_rad: f64) -> MotionOutcome {
         let detail = format!(
             "through ({:.3}, {:.3}) at {:.1}°",

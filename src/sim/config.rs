@@ -15,6 +15,8 @@ pub const MIN_INSERT_SPEED_MPS: f64 = 0.01;
 /// The fastest guarded approach of an insertion, m/s (insertions up to this speed are
 /// validated in `tests/config_matrix.rs`).
 pub const MAX_APPROACH_SPEED_MPS: f64 = 0.2;
+/// The fastest cruise above the lid, m/s (validated on the development worlds).
+pub const MAX_CRUISE_SPEED_MPS: f64 = 1.0;
 /// The fastest trace that follows the surface, m/s.
 pub const MAX_TRACE_SPEED_MPS: f64 = 0.3;
 /// The least damping ratio of the drive in use (see [`RigConfig::drive_damping_ratio`]) at which
@@ -102,6 +104,9 @@ pub struct RigConfig {
     pub swing_speed_radps: f64,
     /// Free-space speed of the end joint, m/s.
     pub free_speed_mps: f64,
+    /// Speed of the end joint on a cruise (a free move the planner keeps wholly above the lid's
+    /// line, where nothing can be touched), m/s.
+    pub cruise_speed_mps: f64,
     /// Probing torque of `rotation_freedom`, N·m.
     pub probe_torque_nm: f64,
     /// Angle the probe must turn under the probing torque to count as free, radians.
@@ -162,6 +167,7 @@ impl Default for RigConfig {
             trace_speed_mps: 0.1,
             swing_speed_radps: 0.6,
             free_speed_mps: 0.5,
+            cruise_speed_mps: 1.0,
             probe_torque_nm: 0.05,
             free_turn_rad: 0.01,
             contact_preload_n: 0.5,
@@ -181,7 +187,13 @@ impl RigConfig {
     /// takes, seconds: the joint at `free_speed_mps`, the turn no faster than moves the tip of
     /// a `probe_m` probe at that speed about the joint.
     pub fn free_move_s(&self, dist_m: f64, turn_rad: f64, probe_m: f64) -> f64 {
-        (dist_m.max(turn_rad.abs() * probe_m) / self.free_speed_mps).max(self.dt_s)
+        self.move_s(dist_m, turn_rad, probe_m, self.free_speed_mps)
+    }
+
+    /// How long a move over `dist_m` turning `turn_rad` takes at `speed_mps`, seconds: the
+    /// joint at that speed, the turn no faster than moves the tip of a `probe_m` probe at it.
+    pub fn move_s(&self, dist_m: f64, turn_rad: f64, probe_m: f64, speed_mps: f64) -> f64 {
+        (dist_m.max(turn_rad.abs() * probe_m) / speed_mps).max(self.dt_s)
     }
 
     /// The speed an insertion flies its fast stretch at, m/s (`insert_speed_mps` when the fast
@@ -332,6 +344,12 @@ impl RigConfig {
                 self.approach_speed_mps, self.insert_speed_mps
             ));
         }
+        if self.cruise_speed_mps > MAX_CRUISE_SPEED_MPS {
+            return Err(format!(
+                "field `rig.cruise_speed_mps`: {} exceeds {MAX_CRUISE_SPEED_MPS} m/s (faster cruises are not validated)",
+                self.cruise_speed_mps
+            ));
+        }
         if self.trace_speed_mps > MAX_TRACE_SPEED_MPS {
             return Err(format!(
                 "field `rig.trace_speed_mps`: {} exceeds {MAX_TRACE_SPEED_MPS} m/s (faster traces overshoot the surface they follow)",
@@ -343,6 +361,7 @@ impl RigConfig {
             ("trace_speed_mps", self.trace_speed_mps),
             ("swing_speed_radps", self.swing_speed_radps),
             ("free_speed_mps", self.free_speed_mps),
+            ("cruise_speed_mps", self.cruise_speed_mps),
             ("approach_backoff_m", self.approach_backoff_m),
             ("probe_torque_nm", self.probe_torque_nm),
             ("free_turn_rad", self.free_turn_rad),

@@ -421,6 +421,10 @@ impl Probe for Rig {
     fn move_through(&mut self, retract_m: f64, joint: Vec2, angle_rad: f64) -> MotionOutcome {
         self.free_motion(retract_m, joint, angle_rad, Arrival::Pass)
     }
+
+    fn cruise(&mut self, joint: Vec2, angle_rad: f64) -> MotionOutcome {
+        self.free_motion(0.0, joint, angle_rad, Arrival::Cruise)
+    }
 }
 
 /// How a free move ends once its set point has arrived.
@@ -432,6 +436,9 @@ enum Arrival {
     /// The end joint passes the goal (within [`WAYPOINT_M`] and [`WAYPOINT_RAD`]), still moving:
     /// a waypoint another free move continues from.
     Pass,
+    /// As `Pass`, flown at `cruise_speed_mps`: a waypoint of a way that keeps the whole probe
+    /// above the lid's line.
+    Cruise,
 }
 
 impl Rig {
@@ -460,7 +467,12 @@ impl Rig {
         let a1 = Rig::sensors(self).probe_angle();
         let da = wrap_pi(angle_rad - a1);
         let dist = (joint - p1).norm();
-        let duration = self.config().free_move_s(dist, da, Rig::arm(self).probe_m);
+        let probe_m = Rig::arm(self).probe_m;
+        let speed = match arrival {
+            Arrival::Cruise => self.config().cruise_speed_mps,
+            Arrival::Rest | Arrival::Pass => self.config().free_speed_mps,
+        };
+        let duration = self.config().move_s(dist, da, probe_m, speed);
         let n = self.steps_for(duration);
         let dir = if dist > 0.0 {
             (joint - p1) / dist
@@ -511,7 +523,7 @@ impl Rig {
                 );
                 let arrived = match arrival {
                     Arrival::Rest => off < 5e-4 && turn < 2e-3 && s.joint_vel.norm() < 5e-3,
-                    Arrival::Pass => off < WAYPOINT_M && turn < WAYPOINT_RAD,
+                    Arrival::Pass | Arrival::Cruise => off < WAYPOINT_M && turn < WAYPOINT_RAD,
                 };
                 if arrived {
                     settled = true;

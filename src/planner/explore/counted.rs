@@ -97,6 +97,12 @@ impl Probe for Counted<'_> {
         self.time.free_s += self.now() - t0;
         self.moved(out)
     }
+    fn cruise(&mut self, joint: Vec2, angle_rad: f64) -> MotionOutcome {
+        let t0 = self.now();
+        let out = self.inner.cruise(joint, angle_rad);
+        self.time.free_s += self.now() - t0;
+        self.moved(out)
+    }
     fn move_through(&mut self, retract_m: f64, joint: Vec2, angle_rad: f64) -> MotionOutcome {
         let t0 = self.now();
         let out = self.inner.move_through(retract_m, joint, angle_rad);

@@ -103,11 +103,12 @@ impl Run<'_> {
                 failed.get_or_insert(end);
             }
         };
-        // The waypoints are passed, not rested at: only the goal, where a sensing motion starts,
-        // is settled.
-        moved(self.probe.move_through(0.0, over, angle).end);
+        // The waypoints above the lid are passed, not rested at. The arm rests where a leg below
+        // the lid's line starts (it must come down the posture's own axis, which may run close
+        // to a wall) and at the goal, where a sensing motion starts.
+        moved(self.probe.cruise(over, angle).end);
         if (entry - joint).norm() > 1e-9 {
-            moved(self.probe.move_through(0.0, entry, angle).end);
+            moved(self.probe.move_free(0.0, entry, angle).end);
         }
         moved(self.probe.move_free(0.0, joint, angle).end);
         failed.map_or(Ok(()), Err)
