@@ -442,8 +442,9 @@ enum Arrival {
 }
 
 impl Rig {
-    /// [`Probe::move_free`] and [`Probe::move_through`]: retract, then drive the set point
-    /// straight to `joint` and `angle_rad` at the free speed, then wait for `arrival`.
+    /// [`Probe::move_free`], [`Probe::move_through`] and [`Probe::cruise`]: retract, then drive
+    /// the set point straight to `joint` and `angle_rad` at the free speed (the cruise speed for
+    /// a cruise), then wait for `arrival`.
     fn free_motion(
         &mut self,
         retract_m: f64,
