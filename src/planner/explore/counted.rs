@@ -92,20 +92,21 @@ impl Probe for Counted<'_> {
         self.moved(out)
     }
     fn move_free(&mut self, retract_m: f64, joint: Vec2, angle_rad: f64) -> MotionOutcome {
-        let t0 = self.now();
-        let out = self.inner.move_free(retract_m, joint, angle_rad);
-        self.time.free_s += self.now() - t0;
-        self.moved(out)
-    }
-    fn cruise(&mut self, joint: Vec2, angle_rad: f64) -> MotionOutcome {
-        let t0 = self.now();
-        let out = self.inner.cruise(joint, angle_rad);
-        self.time.free_s += self.now() - t0;
-        self.moved(out)
+        self.free(|p| p.move_free(retract_m, joint, angle_rad))
     }
     fn move_through(&mut self, retract_m: f64, joint: Vec2, angle_rad: f64) -> MotionOutcome {
+        self.free(|p| p.move_through(retract_m, joint, angle_rad))
+    }
+    fn cruise(&mut self, joint: Vec2, angle_rad: f64) -> MotionOutcome {
+        self.free(|p| p.cruise(joint, angle_rad))
+    }
+}
+
+impl Counted<'_> {
+    /// One free motion of any kind, its time counted as free-move time.
+    fn free(&mut self, motion: impl FnOnce(&mut dyn Probe) -> MotionOutcome) -> MotionOutcome {
         let t0 = self.now();
-        let out = self.inner.move_through(retract_m, joint, angle_rad);
+        let out = motion(&mut *self.inner);
         self.time.free_s += self.now() - t0;
         self.moved(out)
     }
