@@ -108,34 +108,30 @@ impl Probe for Recorder<'_> {
         })
     }
     fn move_free(&mut self, retract_m: f64, joint: Vec2, angle_rad: f64) -> MotionOutcome {
-        let detail = format!(
-            "to ({:.3}, {:.3}) at {:.1}°",
-            joint.x,
-            joint.y,
-            angle_rad.to_degrees()
-        );
+        let detail = free_detail("to", joint, angle_rad);
         self.motion("move_free", detail, |p| {
             p.move_free(retract_m, joint, angle_rad)
         })
     }
-    fn cruise(&mut self, joint: Vec2, angle_rad: f64) -> MotionOutcome {
-        let detail = format!(
-            "cruise to ({:.3}, {:.3}) at {:.1}°",
-            joint.x,
-            joint.y,
-            angle_rad.to_degrees()
-        );
-        self.motion("move_free", detail, |p| p.cruise(joint, angle_rad))
-    }
     fn move_through(&mut self, retract_m: f64, joint: Vec2, angle_rad: f64) -> MotionOutcome {
-        let detail = format!(
-            "through ({:.3}, {:.3}) at {:.1}°",
-            joint.x,
-            joint.y,
-            angle_rad.to_degrees()
-        );
+        let detail = free_detail("through", joint, angle_rad);
         self.motion("move_free", detail, |p| {
             p.move_through(retract_m, joint, angle_rad)
         })
     }
+    fn cruise(&mut self, joint: Vec2, angle_rad: f64) -> MotionOutcome {
+        let detail = free_detail("cruise to", joint, angle_rad);
+        self.motion("move_free", detail, |p| p.cruise(joint, angle_rad))
+    }
+}
+
+/// A free motion's line on the tape: how it goes (`to`, `through`, `cruise to`), where, and at
+/// which probe angle.
+fn free_detail(how: &str, joint: Vec2, angle_rad: f64) -> String {
+    format!(
+        "{how} ({:.3}, {:.3}) at {:.1}°",
+        joint.x,
+        joint.y,
+        angle_rad.to_degrees()
+    )
 }

@@ -469,11 +469,11 @@ impl Rig {
         let da = wrap_pi(angle_rad - a1);
         let dist = (joint - p1).norm();
         let probe_m = Rig::arm(self).probe_m;
-        let speed = match arrival {
+        let move_speed = match arrival {
             Arrival::Cruise => self.config().cruise_speed_mps,
-            Arrival::Rest | Arrival::Pass => self.config().free_speed_mps,
+            Arrival::Rest | Arrival::Pass => speed,
         };
-        let duration = self.config().move_s(dist, da, probe_m, speed);
+        let duration = self.config().move_s(dist, da, probe_m, move_speed);
         let n = self.steps_for(duration);
         let dir = if dist > 0.0 {
             (joint - p1) / dist
