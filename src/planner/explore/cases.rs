@@ -40,6 +40,9 @@ pub(super) enum TraceStop {
     /// The end joint left the lid's column below the lid's line (it would go in under an
     /// overhang, where no free move brings the probe back out).
     LeftColumn,
+    /// The tip went out of the pit over a lid's end: it touches beyond the end, level with the
+    /// lid's line, which is the surface outside the hull's lid (no area lies there).
+    LeftPit,
 }
 
 /// What a trace sensed.
@@ -145,6 +148,9 @@ impl TraceWatch {
         if !in_column(self.lid, s.joint_pos) {
             return stop(self, TraceStop::LeftColumn);
         }
+        if tip.is_some_and(|t| out_over_an_end(self.lid, t, self.scale.eps)) {
+            return stop(self, TraceStop::LeftPit);
+        }
         let side = s.contacts.iter().find(|c| c.face != Face::Tip);
         let surface_now = self.surface_now;
         let posture = |contact| Posture {
@@ -207,6 +213,18 @@ pub(super) fn in_column(lid: Segment, joint: Vec2) -> bool {
     cross(d, joint - lid.a) >= 0.0 || (0.0..=len).contains(&along)
 }
 
+/// Whether the tip's point `tip` (on the probe's axis) lies beyond an end of `lid` by more than
+/// `eps`, no lower than `eps / 4` below the lid's line: on the surface outside the pit. (A wall
+/// that overhangs from a lid end goes below the line as fast as it goes out, so its points stay
+/// inside.)
+pub(super) fn out_over_an_end(lid: Segment, tip: Vec2, eps: f64) -> bool {
+    let d = lid.b - lid.a;
+    let len = d.norm();
+    let along = (tip - lid.a).dot(&d) / len;
+    let height = cross(d, tip - lid.a) / len;
+    (along < -eps || along > len + eps) && height > -0.25 * eps
+}
+
 /// The paper's case for how a trace in `area` ended. A jump to a lid end lands outside: that
 /// point is known, and no area holds it.
 pub(super) fn classify(traced: &Traced, area: &Area, scale: &Scale) -> Case {
@@ -218,7 +236,7 @@ pub(super) fn classify(traced: &Traced, area: &Area, scale: &Scale) -> Case {
         TraceStop::Jumped(_) => Case::JumpOutside,
         TraceStop::Lost => Case::LeftFree,
         TraceStop::Pushing => Case::Pushing,
-        TraceStop::Ended | TraceStop::LeftColumn => Case::Stalled,
+        TraceStop::Ended | TraceStop::LeftColumn | TraceStop::LeftPit => Case::Stalled,
     }
 }
 
@@ -451,6 +469,51 @@ mod tests {
         s.joint_pos = v2(-0.201, -0.001);
         let (t, n) = run(watch(), &[tip_at(0.0, -0.12), s]);
         assert_eq!((t.stop, n), (TraceStop::LeftColumn, 2));
+        assert_eq!(classify(&t, &area(), &scale()), Case::Stalled);
+    }
+
+    #[test]
+    fn a_tip_that_goes_out_over_a_lid_end_stops_there() {
+        let lid = lid();
+        assert!(
+            out_over_an_end(lid, v2(-0.203, 0.001), EPS),
+            "on the top, past A0"
+        );
+        assert!(
+            out_over_an_end(lid, v2(0.21, -0.0004), EPS),
+            "on the top, past B0"
+        );
+        assert!(
+            !out_over_an_end(lid, v2(-0.2015, 0.001), EPS),
+            "at the end itself"
+        );
+        assert!(
+            !out_over_an_end(lid, v2(-0.205, -0.005), EPS),
+            "in a pocket under the end"
+        );
+        assert!(!out_over_an_end(lid, v2(0.0, 0.001), EPS), "over the lid");
+        // A trace that climbs a wall and follows the top past the lid's end stops beyond the end,
+        // its last point the last one inside.
+        let climb: Vec<Sensors> = (0..=60)
+            .map(|i| {
+                let x = -0.1505 - 0.001 * i as f64;
+                let y = (-0.03 + 0.001 * i as f64).min(0.001);
+                tip_at(x, y)
+            })
+            .collect();
+        let start = Posture::new(v2(-0.1505, 0.0), v2(-0.1505, -0.03));
+        let w = TraceWatch::new(
+            start,
+            v2(-1.0, 1.0).normalize(),
+            fin(),
+            lid,
+            &PlannerConfig::default(),
+            scale(),
+        );
+        let (t, n) = run(w, &climb);
+        assert_eq!(t.stop, TraceStop::LeftPit);
+        assert_eq!(n, 53, "the first sample more than eps past x = -0.2");
+        assert!(t.last.contact.x >= -0.2 - EPS);
         assert_eq!(classify(&t, &area(), &scale()), Case::Stalled);
     }
 
