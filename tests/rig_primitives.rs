@@ -87,8 +87,11 @@ fn a_fast_stretch_that_runs_into_the_surface_backs_off_and_touches_slowly() {
         (y_hit - y_slow).abs() < 2e-4,
         "tip at {y_hit} against {y_slow}"
     );
-    // The slow return over the back-off takes its time: at least 5 mm at 0.1 m/s.
-    assert!(t_hit > 0.05, "{t_hit} s");
+    // The slow return over the back-off takes its time: at least the back-off at the insertion
+    // speed (5 mm at 0.05 m/s).
+    let cfg = RigConfig::default();
+    let back_s = cfg.approach_backoff_m / cfg.insert_speed_mps;
+    assert!(t_hit > back_s, "{t_hit} s against {back_s} s");
 }
 
 #[test]
