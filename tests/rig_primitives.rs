@@ -451,3 +451,40 @@ fn sensor_noise_and_taxels_are_seeded_and_off_by_default() {
     });
     assert_ne!(noisy.end_torque_nm, other.end_torque_nm);
 }
+
+/// A touch on a vertical wall met at a grazing angle cannot keep the preload: the tip slides
+/// off the force. The preload waits for it at most 0.1 s beyond its own 20 ms (99.5% of the
+/// touches that hold do so within that), so the insertion ends soon after the touch; a touch met
+/// more steeply holds.
+#[test]
+fn a_touch_that_does_not_hold_is_waited_for_at_most_a_tenth_of_a_second() {
+    let w = common::world_of(&[
+        [-0.2, 0.0],
+        [-0.05, 0.0],
+        [-0.05, -0.1],
+        [0.05, -0.1],
+        [0.05, 0.0],
+        [0.2, 0.0],
+    ]);
+    let insert_at = |off_vertical_deg: f64| {
+        let angle = -FRAC_PI_2 - off_vertical_deg.to_radians();
+        let t = v2(angle.cos(), angle.sin());
+        let mut rig = Rig::new(&w, &RigConfig::default()).unwrap();
+        // The probe's line meets the left wall 1 cm beyond the tip, 5 cm down.
+        let joint = v2(-0.05, -0.05) - t * (0.01 + rig.arm().probe_m);
+        rig.reset(joint, angle).unwrap();
+        let t0 = rig.sensors().time_s;
+        let out = rig.insert(Insertion::slow(0.1));
+        let s = rig.sensors();
+        let travel_s = out.travelled / rig.config().insert_speed_mps;
+        (out.end, s.in_contact(), s.time_s - t0 - travel_s)
+    };
+    let (end, held, after_s) = insert_at(10.0);
+    println!("10 degrees off the wall: {end:?}, holds {held}, {after_s:.3} s after the travel");
+    assert_eq!(end, MotionEnd::Contact);
+    assert!(!held, "a grazing touch slides off the preload");
+    assert!(after_s < 0.02 + 0.1 + 0.015, "{after_s} s");
+    let (end, held, after_s) = insert_at(20.0);
+    println!("20 degrees off the wall: {end:?}, holds {held}, {after_s:.3} s after the travel");
+    assert!(end == MotionEnd::Contact && held);
+}
