@@ -30,9 +30,8 @@ const BLOCK_ANGLE_RAD: f64 = 0.15;
 /// Travel within which a free move that starts touching must come off the contact, metres.
 const LEAVE_M: f64 = 0.003;
 /// Longest an insertion's preload waits, beyond its own time, for the touch to hold, seconds.
-/// On development physics 99.5% of the touches that hold did so within 0.1 s (median 19 ms);
-/// a touch that has not held by then has slid off an edge and will not (0.3 s until 2026-12-19:
-/// 9% of the preloads waited it out, 5% of all simulated time).
+/// On development physics 99.5% of the touches that hold did so within 0.1 s (median 19 ms); a
+/// touch that has not held by then has slid off an edge and will not (`docs/ALGORITHM.md`).
 const PRELOAD_SETTLE_S: f64 = 0.1;
 /// A rotation-freedom probe has turned back once the probe is within this of its start angle,
 /// radians, ...
