@@ -79,12 +79,28 @@ fn a_slot_met_only_at_grazing_angles_is_traced_through_the_graze_rules() {
 /// A development world whose left wall every pass line meets within about 15°: the preload
 /// slides the tip off it, so no insertion's touch holds there.
 fn grazed_wall_world() -> pullsense::world::World {
+    development_world(20018)
+}
+
+/// The random `mixed` development world of `seed`.
+fn development_world(seed: u64) -> pullsense::world::World {
     pullsense::batch::random_worlds(pullsense::batch::RandomSpec {
         count: 1,
         family: pullsense::world::Family::Mixed,
-        seed: 20018,
+        seed,
     })
     .remove(0)
+}
+
+fn physics_world(w: &pullsense::world::World) -> pullsense::eval::RunOutput {
+    run_world(
+        w,
+        &RunSettings {
+            backend: Backend::Physics,
+            config: Config::default(),
+            ..Default::default()
+        },
+    )
 }
 
 fn false_w3_frac(r: &pullsense::eval::RunRecord) -> f64 {
@@ -132,5 +148,42 @@ fn a_wall_met_only_at_grazing_angles_is_felt_not_claimed_w3() {
         false_w3_frac(&bare) > 0.05,
         "false W3 {:.3}",
         false_w3_frac(&bare)
+    );
+}
+
+#[test]
+fn a_search_that_slides_round_a_corner_goes_back_and_the_pocket_past_it_is_not_claimed_w3() {
+    // A rectangular pit with a pocket under its right wall. The local concave point search in
+    // the area along that wall closes in on the wall's lower corner; its insertion along the ray
+    // through the corner slid round it and met the pocket's floor. Traced from there, the areas
+    // were registered reversed and one was claimed W3 over the traced floor (measured before the
+    // rule: 58.9 mm false, 20% of the touchable length, at coverage 0.998).
+    let out = physics_world(&development_world(40022));
+    let rounded = out.exploration.as_ref().unwrap().counters.rounded_ends;
+    assert!(rounded > 0, "no search rounded an end");
+    let r = &out.record;
+    // Measured with the rule: false W3 0, coverage 0.998.
+    assert!(false_w3_frac(r) <= 0.02, "false W3 {:.3}", false_w3_frac(r));
+    assert!(
+        r.metrics.coverage >= 0.95,
+        "coverage {}",
+        r.metrics.coverage
+    );
+}
+
+#[test]
+fn a_trace_whose_tip_skips_past_its_end_has_reached_it() {
+    // A slot bent to a blind end. A trace towards the end A of an area on the branch's floor
+    // lost the surface for a few samples as the probe's side met the lid's corner, and its tip
+    // came down 2 mm past A; registered from there, the stretch from A to that point was
+    // reversed against the contour, and the areas that grew from it were claimed W3 (measured
+    // before the rule: 50.9 mm false, 27% of the touchable length).
+    let r = &physics_world(&development_world(50078)).record;
+    // Measured with the rule: false W3 2.0 mm (1.1%), coverage 0.995.
+    assert!(false_w3_frac(r) <= 0.02, "false W3 {:.3}", false_w3_frac(r));
+    assert!(
+        r.metrics.coverage >= 0.95,
+        "coverage {}",
+        r.metrics.coverage
     );
 }

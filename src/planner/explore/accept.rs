@@ -78,6 +78,22 @@ impl Scale {
             || (along > len && path.distance_to(area.b) < self.graze_m)
     }
 
+    /// Whether an insertion whose tip went from `from` to its contact `p` rounded one of the
+    /// chord's ends: it started no more than `same_m` past that end's perpendicular (a tip
+    /// pressed on the end itself starts a little past it), passed within `graze_m` of the end,
+    /// and met surface more than `same_m` past the perpendicular. What it met is the stretch
+    /// beyond the corner there, not the area's.
+    pub fn insertion_rounded_an_end(&self, area: &Area, from: Vec2, p: Vec2) -> bool {
+        let path = Segment::new(from, p);
+        let (start, end) = (chord_frame(area, from), chord_frame(area, p));
+        (start.along >= -self.same_m
+            && end.along < -self.same_m
+            && path.distance_to(area.a) < self.graze_m)
+            || (start.along <= start.len + self.same_m
+                && end.along > end.len + self.same_m
+                && path.distance_to(area.b) < self.graze_m)
+    }
+
     /// Whether `p` lies between the perpendiculars to the chord at its ends, and is not an end:
     /// a contour bulging over its chord is met before the chord, but still between its ends.
     pub fn between_ends(&self, area: &Area, p: Vec2) -> bool {
@@ -303,6 +319,30 @@ mod tests {
         assert!(SCALE.accepts(&a, &slanted, under));
         // Met between the ends' perpendiculars, the same close pass counts.
         assert!(!SCALE.rounded_an_end(&a, Segment::new(v2(0.2977, -0.0057), v2(0.2985, -0.008))));
+    }
+
+    #[test]
+    fn an_insertion_that_rounds_an_end_is_told_from_one_that_stays_between_them() {
+        // A wall sensed above an overhang's corner: the chord runs from the corner A up to the
+        // lid's end B, the pocket under the overhang lies past A (y below A's perpendicular).
+        let a = Area::lid(v2(0.1441, -0.0335), v2(0.1453, 0.0));
+        // A bisection ray from above slides past the corner 0.2 mm away and meets the pocket's
+        // floor 21 mm past A's perpendicular: rounded the end.
+        let from = v2(0.1443, -0.0326);
+        let floor = v2(0.1484, -0.0550);
+        assert!(SCALE.insertion_rounded_an_end(&a, from, floor));
+        // The same floor met by a ray that stays 3.5 mm clear of the corner did not round it.
+        assert!(!SCALE.insertion_rounded_an_end(&a, v2(0.1390, -0.0300), floor));
+        // A contact on the wall between the ends, or within `same_m` past A (the end itself),
+        // is not past the corner.
+        assert!(!SCALE.insertion_rounded_an_end(&a, from, v2(0.1447, -0.0300)));
+        assert!(!SCALE.insertion_rounded_an_end(&a, from, v2(0.1442, -0.0340)));
+        // A tip pressed on the corner starts a little past it and still rounds it ...
+        assert!(SCALE.insertion_rounded_an_end(&a, v2(0.1440, -0.0340), floor));
+        // ... but one that starts past the end already rounded nothing on this insertion.
+        assert!(!SCALE.insertion_rounded_an_end(&a, v2(0.1456, -0.0548), v2(0.1457, -0.0551)));
+        // The mirror at B: a ray past the lid's end B meets what lies beyond it.
+        assert!(SCALE.insertion_rounded_an_end(&a, v2(0.1450, -0.0010), v2(0.1470, 0.0150)));
     }
 
     #[test]

@@ -1,18 +1,38 @@
 //! The local concave point search after the initial pass (Theorems 2 and 3): swing, divide,
-//! insert, until the tip converges or the probe has lost rotation both ways.
+//! insert, until the tip converges, the probe has lost rotation both ways, or an insertion
+//! rounds one of the area's ends.
 
 use super::super::area::{Area, Posture};
 use super::super::regions::swing_limits;
 use super::super::tracing::{FinalState, final_state};
 use super::Run;
+use super::motion::{Line, Touch};
+use crate::geometry::Segment;
 use crate::probe::Probe as _;
 use crate::probe::{Insertion, MotionEnd, Turn};
 
 impl Run<'_> {
     /// Swing–divide–insert from `start` until the tip converges; returns the final posture and
     /// the final state `(Y1, Y2)`.
-    pub(super) fn bisection(&mut self, area: &Area, start: Posture) -> (Posture, FinalState) {
+    ///
+    /// The swings are bounded by the rays from the joint through the area's ends, so the search
+    /// closes in on an end when the contour is straight towards it. An insertion along a ray that
+    /// passes within a diameter of an end and meets surface past it
+    /// ([`Scale::insertion_rounded_an_end`], the rule the passes keep) slid round the corner
+    /// there: what it met is the neighbouring stretch, not this area's. The search then ends on
+    /// the last point it had, with the tip put
+    /// back there along that posture's own line (or on the one before, when that line slides
+    /// round the corner again).
+    ///
+    /// [`Scale::insertion_rounded_an_end`]: super::accept::Scale::insertion_rounded_an_end
+    pub(super) fn bisection(
+        &mut self,
+        area: &Area,
+        lid: Segment,
+        start: Posture,
+    ) -> (Posture, FinalState) {
         let mut current = start;
+        let mut visited = vec![start];
         let reach = self.cfg.motion.insert_reach_probes * self.probe_m();
         for _ in 0..self.cfg.max_bisections {
             if self.over_budget() {
@@ -37,13 +57,29 @@ impl Run<'_> {
             let sw = self.probe.swing(turn, limit);
             self.probe
                 .rotate_by(-turn.sign() * self.cfg.motion.divide_frac * sw.travelled);
+            let s = self.probe.sensors();
+            let from = s.joint_pos + s.probe_dir * self.probe_m();
             let ins = self.probe.insert(Insertion::slow(reach));
             let s = self.probe.sensors();
             let Some(tip) = Posture::tip(s).filter(|_| ins.end == MotionEnd::Contact) else {
                 break;
             };
+            if self.scale.insertion_rounded_an_end(area, from, tip.contact) {
+                self.out.counters.rounded_ends += 1;
+                // Back to the latest point whose own line still holds it: the line of a point
+                // pressed on the corner itself may slide round it again.
+                let back = visited.iter().rev().take(2).find_map(|&p| {
+                    let t = (p.contact - p.joint).normalize();
+                    self.reapproach(lid, p, t, Line::Own, Touch::MustHold)
+                });
+                if let Some(p) = back {
+                    current = p;
+                    break;
+                }
+            }
             let moved = (tip.contact - current.contact).norm();
             current = tip;
+            visited.push(tip);
             if moved < self.cfg.converge_eps_frac * self.scale.eps {
                 break;
             }

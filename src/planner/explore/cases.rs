@@ -160,6 +160,9 @@ impl TraceWatch {
         };
         match (tip, side) {
             (Some(tip), None) if (tip - self.traced.last.contact).norm() <= self.jump_m => {
+                if self.passed_fin(tip) {
+                    return stop(self, TraceStop::Reached);
+                }
                 self.missing = 0;
                 if self.traced.surface.is_empty() {
                     // An unsensed start (a felt touch): the line on the surface starts here.
@@ -184,6 +187,22 @@ impl TraceWatch {
                 }
             }
         }
+    }
+
+    /// Whether the tip, come on without a jump, lies past `P_fin` on the line from the trace's
+    /// start through it (farther along than `P_fin`, within `reach_m` of the line): it went by
+    /// `P_fin` between two samples that saw it (the tip briefly off the surface, or sliding fast),
+    /// so it has reached it. Without this, the stop that follows registers the stretch from
+    /// `P_fin` to a point beyond it, reversed against the contour.
+    fn passed_fin(&self, tip: Vec2) -> bool {
+        let start = self.traced.line[0];
+        let to_fin = self.fin - start;
+        let len = to_fin.norm();
+        if len <= 0.0 {
+            return false;
+        }
+        let (u, w) = (to_fin / len, tip - start);
+        w.dot(&u) > len && cross(u, w).abs() < self.reach_m
     }
 
     /// Stop on a jump to `p`, noting whether it landed at a lid end.
@@ -369,6 +388,32 @@ mod tests {
             follow_up(Case::Reached, Leg::First, &t, &PlannerConfig::default()),
             FollowUp::Done
         );
+    }
+
+    #[test]
+    fn a_tip_that_went_by_p_fin_between_samples_has_reached_it() {
+        // Along the line from the start to P_fin, to 3.85 mm short of it (outside the reach),
+        // a brief loss, then the tip 3 mm past P_fin on the same line: Case 1.
+        let at = |d: f64, off: f64| {
+            let u = (fin().contact - v2(0.0, -0.12)).normalize();
+            let p = v2(0.0, -0.12) + u * d + v2(u.y, -u.x) * off;
+            tip_at(p.x, p.y)
+        };
+        let lost = sample(v2(0.0, 0.0), &[]);
+        let mut s: Vec<Sensors> = (0..=25).map(|i| at(0.002 * i as f64, 0.0)).collect();
+        s.extend(std::iter::repeat_n(lost, 3));
+        s.push(at(0.05685, 0.0));
+        let (t, n) = run(watch(), &s.clone());
+        assert_eq!(n, s.len());
+        assert_eq!(t.stop, TraceStop::Reached);
+        assert_eq!(*t.line.last().unwrap(), fin().contact);
+        assert_eq!(classify(&t, &area(), &scale()), Case::Reached);
+        // Past P_fin but 3 mm off that line is not passing by it: the trace goes on.
+        let mut s2 = s[..s.len() - 1].to_vec();
+        s2.push(at(0.05685, 0.003));
+        let (t, n) = run(watch(), &s2);
+        assert_eq!(n, s2.len());
+        assert_eq!(t.stop, TraceStop::Ended);
     }
 
     #[test]

@@ -298,7 +298,7 @@ impl Run<'_> {
             self.split(&area, first, stack);
             return;
         }
-        let (d_posture, state) = self.bisection(&area, first);
+        let (d_posture, state) = self.bisection(&area, lid, first);
         self.trace_from(&area, lid, d_posture, state, stack);
     }
 }
