@@ -11,26 +11,31 @@ use crate::geometry::Segment;
 use crate::probe::Probe as _;
 use crate::probe::{Insertion, MotionEnd, Turn};
 
+/// How a local concave point search ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum Search {
+    /// At the local concave point, with the final state `(Y1, Y2)` there: trace from it.
+    Found(Posture, FinalState),
+    /// An insertion rounded one of the area's ends and no point of the search could be regained:
+    /// the latest point of the area it found (clear of both ends), to split the area at.
+    LeftArea(Posture),
+}
+
 impl Run<'_> {
-    /// Swing–divide–insert from `start` until the tip converges; returns the final posture and
-    /// the final state `(Y1, Y2)`.
+    /// Swing–divide–insert from `start` until the tip converges.
     ///
     /// The swings are bounded by the rays from the joint through the area's ends, so the search
     /// closes in on an end when the contour is straight towards it. An insertion along a ray that
     /// passes within a diameter of an end and meets surface past it
     /// ([`Scale::insertion_rounded_an_end`], the rule the passes keep) slid round the corner
     /// there: what it met is the neighbouring stretch, not this area's. The search then ends on
-    /// the last point it had, with the tip put
-    /// back there along that posture's own line (or on the one before, when that line slides
-    /// round the corner again).
+    /// the last point it had, with the tip put back there along that posture's own line (or on
+    /// the one before, when that line slides round the corner again). When neither line holds
+    /// the tip there (a probe lying along a wall touches it on the way in), the search ends with
+    /// [`Search::LeftArea`]: tracing from where the tip is would start outside the area.
     ///
     /// [`Scale::insertion_rounded_an_end`]: super::accept::Scale::insertion_rounded_an_end
-    pub(super) fn bisection(
-        &mut self,
-        area: &Area,
-        lid: Segment,
-        start: Posture,
-    ) -> (Posture, FinalState) {
+    pub(super) fn bisection(&mut self, area: &Area, lid: Segment, start: Posture) -> Search {
         let mut current = start;
         let mut visited = vec![start];
         let reach = self.cfg.motion.insert_reach_probes * self.probe_m();
@@ -76,6 +81,13 @@ impl Run<'_> {
                     current = p;
                     break;
                 }
+                if let Some(&p) = visited
+                    .iter()
+                    .rev()
+                    .find(|p| self.scale.clear_of_ends(area, p.contact))
+                {
+                    return Search::LeftArea(p);
+                }
             }
             let moved = (tip.contact - current.contact).norm();
             current = tip;
@@ -85,6 +97,6 @@ impl Run<'_> {
             }
         }
         let free = self.probe.rotation_freedom();
-        (current, final_state(self.probe.sensors(), free))
+        Search::Found(current, final_state(self.probe.sensors(), free))
     }
 }

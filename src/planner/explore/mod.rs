@@ -30,6 +30,7 @@ use super::regions::{GRegion, InitialPass, g_region, initial_pass};
 use crate::geometry::{Segment, Vec2};
 use crate::probe::Probe;
 use accept::Scale;
+use bisection::Search;
 use counted::Counted;
 use evidence::Evidence;
 use fallbacks::Rescue;
@@ -298,8 +299,14 @@ impl Run<'_> {
             self.split(&area, first, stack);
             return;
         }
-        let (d_posture, state) = self.bisection(&area, lid, first);
-        self.trace_from(&area, lid, d_posture, state, stack);
+        match self.bisection(&area, lid, first) {
+            Search::Found(d_posture, state) => {
+                self.trace_from(&area, lid, d_posture, state, stack);
+            }
+            // Back in the area is out of reach from where the tip is: the points the search
+            // found there are known, and the area splits at the latest of them.
+            Search::LeftArea(p) => self.split(&area, p, stack),
+        }
     }
 }
 
