@@ -158,7 +158,18 @@ fn a_search_that_slides_round_a_corner_goes_back_and_the_pocket_past_it_is_not_c
     // through the corner slid round it and met the pocket's floor. Traced from there, the areas
     // were registered reversed and one was claimed W3 over the traced floor (measured before the
     // rule: 58.9 mm false, 20% of the touchable length, at coverage 0.998).
-    let out = physics_world(&development_world(40022));
+    // At 0.05 m/s insertions, where the search in that area closes in on the corner (at the
+    // default 0.1 m/s the run takes another course and no search comes near it).
+    let mut config = Config::default();
+    config.rig.insert_speed_mps = 0.05;
+    let out = run_world(
+        &development_world(40022),
+        &RunSettings {
+            backend: Backend::Physics,
+            config,
+            ..Default::default()
+        },
+    );
     let rounded = out.exploration.as_ref().unwrap().counters.rounded_ends;
     assert!(rounded > 0, "no search rounded an end");
     let r = &out.record;
@@ -179,8 +190,42 @@ fn a_trace_whose_tip_skips_past_its_end_has_reached_it() {
     // reversed against the contour, and the areas that grew from it were claimed W3 (measured
     // before the rule: 50.9 mm false, 27% of the touchable length).
     let r = &physics_world(&development_world(50078)).record;
-    // Measured with the rule: false W3 2.0 mm (1.1%), coverage 0.995.
+    // Measured with the rule: false W3 2.5 mm (1.3%), coverage 0.992.
     assert!(false_w3_frac(r) <= 0.02, "false W3 {:.3}", false_w3_frac(r));
+    assert!(
+        r.metrics.coverage >= 0.95,
+        "coverage {}",
+        r.metrics.coverage
+    );
+}
+
+#[test]
+fn a_search_that_cannot_get_back_into_its_area_splits_it_instead_of_tracing_from_outside() {
+    // A pocket under the left lip. The search in the area along the wall above the lip's lower
+    // corner rounded the corner onto the pocket's floor, and the lines back to its points on the
+    // wall lie along that wall: each re-approach touched it on the way in. Traced from the
+    // floor, the areas were reversed and one was claimed W3 with the pocket behind it (measured
+    // at 0.1 m/s before the rule: 52.5 mm false, 19% of the touchable length).
+    let r = &physics_world(&development_world(50013)).record;
+    // Measured with the rule: false W3 1.0 mm (0.4%), coverage 0.999.
+    assert!(false_w3_frac(r) <= 0.02, "false W3 {:.3}", false_w3_frac(r));
+    assert!(
+        r.metrics.coverage >= 0.95,
+        "coverage {}",
+        r.metrics.coverage
+    );
+}
+
+#[test]
+fn a_jump_behind_the_trace_does_not_split_the_way_ahead() {
+    // A wavy surface whose plateau reaches the lid's line. The first trace, heading for A0 from
+    // the plateau's edge, slid off it backwards and met the far side of the valley behind,
+    // inside the lid's area; taken as Case 2-1 it made an area reversed against the contour,
+    // and the run registered 400 areas, nearly all reversed (incomplete, budget-areas).
+    let r = &physics_world(&development_world(50104)).record;
+    // Measured with the rule: complete with 9 areas, coverage 1.000.
+    assert_eq!(r.status, pullsense::eval::RunStatus::Complete);
+    assert!(r.areas_registered < 40, "{} areas", r.areas_registered);
     assert!(
         r.metrics.coverage >= 0.95,
         "coverage {}",

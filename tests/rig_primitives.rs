@@ -59,6 +59,8 @@ fn a_fast_stretch_lands_where_a_slow_insertion_does_in_less_time() {
     // The groove's bottom is 0.10 below the tip's start.
     let (y_slow, t_slow, end_slow) = groove_insertion(Insertion::slow(0.5));
     let (y_fast, t_fast, end_fast) = groove_insertion(Insertion::approach(0.0, 0.08, 0.5));
+    let cfg = RigConfig::default();
+    let saved = 0.08 / cfg.insert_speed_mps - 0.08 / cfg.approach_speed_mps;
     assert_eq!(
         (end_slow, end_fast),
         (MotionEnd::Contact, MotionEnd::Contact)
@@ -67,7 +69,11 @@ fn a_fast_stretch_lands_where_a_slow_insertion_does_in_less_time() {
         (y_fast - y_slow).abs() < 2e-4,
         "tip at {y_fast} against {y_slow}"
     );
-    assert!(t_fast < 0.6 * t_slow, "{t_fast} s against {t_slow} s");
+    // The fast stretch saves most of what flying its 8 cm faster saves.
+    assert!(
+        t_fast < t_slow - 0.8 * saved,
+        "{t_fast} s against {t_slow} s (flying 8 cm fast saves {saved} s)"
+    );
 }
 
 #[test]
@@ -81,8 +87,11 @@ fn a_fast_stretch_that_runs_into_the_surface_backs_off_and_touches_slowly() {
         (y_hit - y_slow).abs() < 2e-4,
         "tip at {y_hit} against {y_slow}"
     );
-    // The slow return over the back-off takes its time: at least 5 mm at 0.05 m/s.
-    assert!(t_hit > 0.1, "{t_hit} s");
+    // The slow return over the back-off takes its time: at least the back-off at the insertion
+    // speed (5 mm at 0.05 m/s).
+    let cfg = RigConfig::default();
+    let back_s = cfg.approach_backoff_m / cfg.insert_speed_mps;
+    assert!(t_hit > back_s, "{t_hit} s against {back_s} s");
 }
 
 #[test]

@@ -2,7 +2,7 @@
 //! when to stop, the classification of how the trace ended into Cases 1, 2-1, 2-2, 2-3, 3 and 4,
 //! and the policy that follows each case.
 
-use super::super::area::{Area, Posture};
+use super::super::area::{Area, Destination, Posture};
 use super::super::config::{Fallback, PlannerConfig, TracingLaw};
 use super::super::exploration::Case;
 use super::accept::Scale;
@@ -244,8 +244,16 @@ pub(super) fn out_over_an_end(lid: Segment, tip: Vec2, eps: f64) -> bool {
     (along < -eps || along > len + eps) && height > -0.25 * eps
 }
 
-/// The paper's case for how a trace in `area` ended. A jump to a lid end lands outside: that
-/// point is known, and no area holds it.
+/// What is left of a trace's way once it stopped: the stretch from the last point traced to
+/// `P_fin` (`fin`), oriented as the area it was traced in. A jump counts as Case 2-1 only inside
+/// it: the registration `(P1st, P2nd)` splits that stretch, and a jump elsewhere in the area lies
+/// behind the trace's start (a tip that fell off a convex edge and swung into the far side).
+pub(super) fn left_of_way(dest: Destination, traced: &Traced, fin: Posture) -> Area {
+    Area::register(dest, traced.last, fin)
+}
+
+/// The paper's case for how a trace ended; `area` is what is left of its way ([`left_of_way`]).
+/// A jump to a lid end lands outside: that point is known, and no area holds it.
 pub(super) fn classify(traced: &Traced, area: &Area, scale: &Scale) -> Case {
     match traced.stop {
         TraceStop::Reached => Case::Reached,
@@ -434,6 +442,25 @@ mod tests {
         s.push(sample(v2(-0.005, 0.0), &[(0.05, Face::Left)]));
         let (t, _) = run(watch(), &s);
         assert_eq!(classify(&t, &area(), &scale()), Case::JumpOutside);
+    }
+
+    #[test]
+    fn a_jump_behind_the_start_is_not_case_2_1_even_inside_the_area() {
+        // Heading for A (left), the tip falls off behind its start and meets the far side of
+        // the area at x = +0.03: inside the area, but not in what is left of the way to A.
+        let mut s: Vec<Sensors> = (0..5).map(|i| tip_at(-0.001 * i as f64, -0.12)).collect();
+        s.push(tip_at(0.03, -0.13));
+        let (t, _) = run(watch(), &s);
+        assert_eq!(classify(&t, &area(), &scale()), Case::JumpInside);
+        let left = left_of_way(Destination::A, &t, fin());
+        assert_eq!((left.a, left.b), (fin().contact, t.last.contact));
+        assert_eq!(classify(&t, &left, &scale()), Case::JumpOutside);
+        // A jump ahead, towards A, is still Case 2-1.
+        let mut s: Vec<Sensors> = (0..5).map(|i| tip_at(-0.001 * i as f64, -0.12)).collect();
+        s.push(tip_at(-0.03, -0.13));
+        let (t, _) = run(watch(), &s);
+        let left = left_of_way(Destination::A, &t, fin());
+        assert_eq!(classify(&t, &left, &scale()), Case::JumpInside);
     }
 
     #[test]

@@ -124,6 +124,11 @@ impl Run<'_> {
         line: Line,
         touch: Touch,
     ) -> Option<Posture> {
+        if !(t.x.is_finite() && t.y.is_finite()) {
+            // No line: the posture's contact was at its joint (the probe's base touched), so
+            // `contact - joint` has no direction to come back along.
+            return None;
+        }
         let l = self.probe_m();
         let clear = self.cfg.approach_clearance_m;
         let m = &self.cfg.motion;

@@ -10,7 +10,7 @@ use super::super::tracing::{
     FinalState, TraceChoice, hugging, pulling_directions, pushing_twin, tracing_plan,
 };
 use super::Run;
-use super::cases::{FollowUp, Leg, TraceStop, TraceWatch, classify, follow_up};
+use super::cases::{FollowUp, Leg, TraceStop, TraceWatch, classify, follow_up, left_of_way};
 use super::motion::{Line, Touch};
 use crate::geometry::Segment;
 use crate::probe::Probe as _;
@@ -113,7 +113,13 @@ impl Run<'_> {
             &mut |s: &Sensors| watch.sample(s),
         );
         let traced = watch.finish();
-        let case = classify(&traced, area, &self.scale);
+        // A jump is Case 2-1 when it lands inside what is left of the way, not anywhere in the
+        // area.
+        let case = classify(
+            &traced,
+            &left_of_way(dest, &traced, fin_posture),
+            &self.scale,
+        );
         if leg == Leg::FromEnd
             && case != Case::Reached
             && self.scale.same(traced.last.contact, d.contact)
