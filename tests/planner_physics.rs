@@ -92,6 +92,20 @@ fn development_world(seed: u64) -> pullsense::world::World {
     .remove(0)
 }
 
+/// A physics run of `w` with insertions at `mps` (the default otherwise).
+fn at_insert_speed(w: &pullsense::world::World, mps: f64) -> pullsense::eval::RunOutput {
+    let mut config = Config::default();
+    config.rig.insert_speed_mps = mps;
+    run_world(
+        w,
+        &RunSettings {
+            backend: Backend::Physics,
+            config,
+            ..Default::default()
+        },
+    )
+}
+
 fn physics_world(w: &pullsense::world::World) -> pullsense::eval::RunOutput {
     run_world(
         w,
@@ -158,18 +172,7 @@ fn a_search_that_slides_round_a_corner_goes_back_and_the_pocket_past_it_is_not_c
     // through the corner slid round it and met the pocket's floor. Traced from there, the areas
     // were registered reversed and one was claimed W3 over the traced floor (measured before the
     // rule: 58.9 mm false, 20% of the touchable length, at coverage 0.998).
-    // At 0.05 m/s insertions, where the search in that area closes in on the corner (at the
-    // default 0.1 m/s the run takes another course and no search comes near it).
-    let mut config = Config::default();
-    config.rig.insert_speed_mps = 0.05;
-    let out = run_world(
-        &development_world(40022),
-        &RunSettings {
-            backend: Backend::Physics,
-            config,
-            ..Default::default()
-        },
-    );
+    let out = physics_world(&development_world(40022));
     let rounded = out.exploration.as_ref().unwrap().counters.rounded_ends;
     assert!(rounded > 0, "no search rounded an end");
     let r = &out.record;
@@ -190,7 +193,7 @@ fn a_trace_whose_tip_skips_past_its_end_has_reached_it() {
     // reversed against the contour, and the areas that grew from it were claimed W3 (measured
     // before the rule: 50.9 mm false, 27% of the touchable length).
     let r = &physics_world(&development_world(50078)).record;
-    // Measured with the rule: false W3 2.5 mm (1.3%), coverage 0.992.
+    // Measured with the rule: false W3 2.5 mm (1.3%), coverage 0.990.
     assert!(false_w3_frac(r) <= 0.02, "false W3 {:.3}", false_w3_frac(r));
     assert!(
         r.metrics.coverage >= 0.95,
@@ -201,12 +204,12 @@ fn a_trace_whose_tip_skips_past_its_end_has_reached_it() {
 
 #[test]
 fn a_search_that_cannot_get_back_into_its_area_splits_it_instead_of_tracing_from_outside() {
-    // A pocket under the left lip. The search in the area along the wall above the lip's lower
+    // At 0.1 m/s insertions. A pocket under the left lip. The search in the area along the wall above the lip's lower
     // corner rounded the corner onto the pocket's floor, and the lines back to its points on the
     // wall lie along that wall: each re-approach touched it on the way in. Traced from the
     // floor, the areas were reversed and one was claimed W3 with the pocket behind it (measured
     // at 0.1 m/s before the rule: 52.5 mm false, 19% of the touchable length).
-    let r = &physics_world(&development_world(50013)).record;
+    let r = &at_insert_speed(&development_world(50013), 0.1).record;
     // Measured with the rule: false W3 1.0 mm (0.4%), coverage 0.999.
     assert!(false_w3_frac(r) <= 0.02, "false W3 {:.3}", false_w3_frac(r));
     assert!(
@@ -218,11 +221,11 @@ fn a_search_that_cannot_get_back_into_its_area_splits_it_instead_of_tracing_from
 
 #[test]
 fn a_jump_behind_the_trace_does_not_split_the_way_ahead() {
-    // A wavy surface whose plateau reaches the lid's line. The first trace, heading for A0 from
+    // At 0.1 m/s insertions. A wavy surface whose plateau reaches the lid's line. The first trace, heading for A0 from
     // the plateau's edge, slid off it backwards and met the far side of the valley behind,
     // inside the lid's area; taken as Case 2-1 it made an area reversed against the contour,
     // and the run registered 400 areas, nearly all reversed (incomplete, budget-areas).
-    let r = &physics_world(&development_world(50104)).record;
+    let r = &at_insert_speed(&development_world(50104), 0.1).record;
     // Measured with the rule: complete with 9 areas, coverage 1.000.
     assert_eq!(r.status, pullsense::eval::RunStatus::Complete);
     assert!(r.areas_registered < 40, "{} areas", r.areas_registered);
