@@ -44,8 +44,9 @@ pub struct PlannerCounters {
     pub w3_verdicts: u64,
     /// Areas split at a point the probe's side touched when no pass reached them with the tip.
     pub side_splits: u64,
-    /// Local concave point searches that ended because an insertion rounded one of the area's
-    /// ends and met the surface past it (the tip put back on the last point).
+    /// Insertions of a local concave point search that rounded one of the area's ends and met
+    /// the surface past it (the search then ends on its last point, or, where no line back holds
+    /// the tip, splits the area there).
     pub rounded_ends: u64,
     /// Areas dropped because earlier traces already join their ends (see [`super::known`]).
     pub known_closures: u64,
