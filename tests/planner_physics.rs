@@ -121,6 +121,16 @@ fn false_w3_frac(r: &pullsense::eval::RunRecord) -> f64 {
     r.metrics.false_w3_m / r.metrics.touchable_length_m
 }
 
+/// The batch criteria on false `W3` (at most 2% of the touchable length) and coverage (0.95).
+fn assert_meets_w3_and_coverage(r: &pullsense::eval::RunRecord) {
+    assert!(false_w3_frac(r) <= 0.02, "false W3 {:.3}", false_w3_frac(r));
+    assert!(
+        r.metrics.coverage >= 0.95,
+        "coverage {}",
+        r.metrics.coverage
+    );
+}
+
 #[test]
 fn a_wall_met_only_at_grazing_angles_is_felt_not_claimed_w3() {
     use pullsense::planner::Fallback;
@@ -177,12 +187,7 @@ fn a_search_that_slides_round_a_corner_goes_back_and_the_pocket_past_it_is_not_c
     assert!(rounded > 0, "no search rounded an end");
     let r = &out.record;
     // Measured with the rule: false W3 0, coverage 0.998.
-    assert!(false_w3_frac(r) <= 0.02, "false W3 {:.3}", false_w3_frac(r));
-    assert!(
-        r.metrics.coverage >= 0.95,
-        "coverage {}",
-        r.metrics.coverage
-    );
+    assert_meets_w3_and_coverage(r);
 }
 
 #[test]
@@ -194,44 +199,32 @@ fn a_trace_whose_tip_skips_past_its_end_has_reached_it() {
     // before the rule: 50.9 mm false, 27% of the touchable length).
     let r = &physics_world(&development_world(50078)).record;
     // Measured with the rule: false W3 2.5 mm (1.3%), coverage 0.990.
-    assert!(false_w3_frac(r) <= 0.02, "false W3 {:.3}", false_w3_frac(r));
-    assert!(
-        r.metrics.coverage >= 0.95,
-        "coverage {}",
-        r.metrics.coverage
-    );
+    assert_meets_w3_and_coverage(r);
 }
 
 #[test]
 fn a_search_that_cannot_get_back_into_its_area_splits_it_instead_of_tracing_from_outside() {
-    // At 0.1 m/s insertions. A pocket under the left lip. The search in the area along the wall above the lip's lower
-    // corner rounded the corner onto the pocket's floor, and the lines back to its points on the
-    // wall lie along that wall: each re-approach touched it on the way in. Traced from the
-    // floor, the areas were reversed and one was claimed W3 with the pocket behind it (measured
-    // at 0.1 m/s before the rule: 52.5 mm false, 19% of the touchable length).
+    // At 0.1 m/s insertions. A pocket under the left lip. The search in the area along the wall
+    // above the lip's lower corner rounded the corner onto the pocket's floor, and the lines
+    // back to its points on the wall lie along that wall: each re-approach touched it on the
+    // way in. Traced from the floor, the areas were reversed and one was claimed W3 with the
+    // pocket behind it (measured at 0.1 m/s before the rule: 52.5 mm false, 19% of the
+    // touchable length).
     let r = &at_insert_speed(&development_world(50013), 0.1).record;
     // Measured with the rule: false W3 1.0 mm (0.4%), coverage 0.999.
-    assert!(false_w3_frac(r) <= 0.02, "false W3 {:.3}", false_w3_frac(r));
-    assert!(
-        r.metrics.coverage >= 0.95,
-        "coverage {}",
-        r.metrics.coverage
-    );
+    assert_meets_w3_and_coverage(r);
 }
 
 #[test]
 fn a_jump_behind_the_trace_does_not_split_the_way_ahead() {
-    // At 0.1 m/s insertions. A wavy surface whose plateau reaches the lid's line. The first trace, heading for A0 from
-    // the plateau's edge, slid off it backwards and met the far side of the valley behind,
-    // inside the lid's area; taken as Case 2-1 it made an area reversed against the contour,
-    // and the run registered 400 areas, nearly all reversed (incomplete, budget-areas).
+    // At 0.1 m/s insertions. A wavy surface whose plateau reaches the lid's line. The first
+    // trace, heading for A0 from the plateau's edge, slid off it backwards and met the far side
+    // of the valley behind, inside the lid's area; taken as Case 2-1 it made an area reversed
+    // against the contour, and the run registered 400 areas, nearly all reversed (incomplete,
+    // budget-areas).
     let r = &at_insert_speed(&development_world(50104), 0.1).record;
     // Measured with the rule: complete with 9 areas, coverage 1.000.
     assert_eq!(r.status, pullsense::eval::RunStatus::Complete);
     assert!(r.areas_registered < 40, "{} areas", r.areas_registered);
-    assert!(
-        r.metrics.coverage >= 0.95,
-        "coverage {}",
-        r.metrics.coverage
-    );
+    assert_meets_w3_and_coverage(r);
 }
