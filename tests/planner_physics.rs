@@ -7,15 +7,20 @@ use pullsense::config::Config;
 use pullsense::eval::{Backend, RunSettings, run_world};
 use pullsense::planner::Fallback;
 
-fn physics(name: &str) -> pullsense::eval::RunOutput {
+/// A physics run of `w` with `config`.
+fn run_physics(w: &pullsense::world::World, config: Config) -> pullsense::eval::RunOutput {
     run_world(
-        &common::hand_made(name),
+        w,
         &RunSettings {
             backend: Backend::Physics,
-            config: Config::default(),
+            config,
             ..Default::default()
         },
     )
+}
+
+fn physics(name: &str) -> pullsense::eval::RunOutput {
+    run_physics(&common::hand_made(name), Config::default())
 }
 
 #[test]
@@ -96,25 +101,11 @@ fn development_world(seed: u64) -> pullsense::world::World {
 fn at_insert_speed(w: &pullsense::world::World, mps: f64) -> pullsense::eval::RunOutput {
     let mut config = Config::default();
     config.rig.insert_speed_mps = mps;
-    run_world(
-        w,
-        &RunSettings {
-            backend: Backend::Physics,
-            config,
-            ..Default::default()
-        },
-    )
+    run_physics(w, config)
 }
 
 fn physics_world(w: &pullsense::world::World) -> pullsense::eval::RunOutput {
-    run_world(
-        w,
-        &RunSettings {
-            backend: Backend::Physics,
-            config: Config::default(),
-            ..Default::default()
-        },
-    )
+    run_physics(w, Config::default())
 }
 
 fn false_w3_frac(r: &pullsense::eval::RunRecord) -> f64 {
@@ -135,17 +126,7 @@ fn assert_meets_w3_and_coverage(r: &pullsense::eval::RunRecord) {
 fn a_wall_met_only_at_grazing_angles_is_felt_not_claimed_w3() {
     use pullsense::planner::Fallback;
     let w = grazed_wall_world();
-    let run = |config: Config| {
-        run_world(
-            &w,
-            &RunSettings {
-                backend: Backend::Physics,
-                config,
-                ..Default::default()
-            },
-        )
-        .record
-    };
+    let run = |config: Config| run_physics(&w, config).record;
     let full = run(Config::default());
     let felt = full.found_by.fallbacks[&Fallback::FeltGraze];
     assert!(felt > 0, "felt-graze never fired: {:?}", full.found_by);

@@ -84,14 +84,10 @@ impl Scale {
     /// and met surface more than `same_m` past the perpendicular. What it met is the stretch
     /// beyond the corner there, not the area's.
     pub fn insertion_rounded_an_end(&self, area: &Area, from: Vec2, p: Vec2) -> bool {
-        let path = Segment::new(from, p);
         let (start, end) = (chord_frame(area, from), chord_frame(area, p));
-        (start.along >= -self.same_m
-            && end.along < -self.same_m
-            && path.distance_to(area.a) < self.graze_m)
-            || (start.along <= start.len + self.same_m
-                && end.along > end.len + self.same_m
-                && path.distance_to(area.b) < self.graze_m)
+        let past_a = start.along >= -self.same_m && end.along < -self.same_m;
+        let past_b = start.along <= start.len + self.same_m && end.along > end.len + self.same_m;
+        (past_a || past_b) && self.rounded_an_end(area, Segment::new(from, p))
     }
 
     /// Whether `p` lies between the perpendiculars to the chord at its ends, and is not an end:
