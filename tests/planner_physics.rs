@@ -209,3 +209,48 @@ fn a_jump_behind_the_trace_does_not_split_the_way_ahead() {
     assert!(r.areas_registered < 40, "{} areas", r.areas_registered);
     assert_meets_w3_and_coverage(r);
 }
+
+#[test]
+fn a_wall_just_in_front_of_its_chord_is_entered_not_claimed_w3() {
+    // At 0.075 m/s insertions. A slanted slot bent to a blind end. The area from the lid's end
+    // down to the branch's floor had its chord 0.4 mm behind the slot's straight overhanging
+    // wall; every pass met that wall nearly along the chord and reached the chord's line only
+    // 10 mm after the touch, so no touch counted, and the wall was claimed W3 with the branch
+    // (measured before the rule: 120 mm false, 43% of the touchable length, coverage 0.573).
+    let r = &at_insert_speed(&development_world(50002), 0.075).record;
+    // Measured with the rule: false W3 1.0 mm (0.4%), coverage 1.000.
+    assert_meets_w3_and_coverage(r);
+}
+
+#[test]
+fn a_tip_that_jumps_to_its_end_has_not_traced_the_way_there() {
+    // At 0.075 m/s insertions. Two height-field pits under one lid. A trace down the left
+    // pit's right wall sensed no tip contact along the way, and its tip came down beside P_fin
+    // at the wall's foot 94 mm away; taken as Case 1, the wall's curved face between was recorded
+    // as one straight W1 segment and never explored (measured before the rule: coverage 0.904).
+    let r = &at_insert_speed(&development_world(40055), 0.075).record;
+    // Measured with the rule: coverage 1.000, no false W3.
+    assert_meets_w3_and_coverage(r);
+}
+
+#[test]
+fn a_felt_touch_is_recorded_where_its_blocked_turn_sensed_the_surface() {
+    use pullsense::planner::Fallback;
+    // A slanted slot bent to a blind end: its straight overhanging wall is met only at grazing
+    // angles, so the passes there end as felt touches, and a run of areas along the wall closes
+    // on their points. Without their surface points in W1 the wall was known to the planner but
+    // not in the sensed contour (measured with the chord rule of
+    // `a_wall_just_in_front_of_its_chord_is_entered_not_claimed_w3` and without this one:
+    // coverage 0.937; with neither, 0.958).
+    let r = &physics_world(&development_world(40053)).record;
+    let felt = r.found_by.fallbacks[&Fallback::FeltGraze];
+    assert!(felt > 0, "felt-graze never fired: {:?}", r.found_by);
+    // Measured with the rule: coverage 1.000, shape error 0.03 mm (the felt points lie on the
+    // surface, not a radius off it).
+    assert_meets_w3_and_coverage(r);
+    assert!(
+        r.metrics.shape_error_max_m <= 3e-4,
+        "shape error {}",
+        r.metrics.shape_error_max_m
+    );
+}

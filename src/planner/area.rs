@@ -12,7 +12,8 @@ pub struct Posture {
     /// zero-thickness probe in the surface offset by the probe's radius).
     pub contact: Vec2,
     /// The same contact on the probe's surface (axis point plus the sensed lateral offset),
-    /// metres: what `W1` records. `None` where no contact was sensed (a stand-in, a felt touch).
+    /// metres: what `W1` records. `None` where no contact was sensed (a stand-in, a touch that
+    /// slid off).
     pub surface: Option<Vec2>,
 }
 

@@ -49,7 +49,11 @@ impl Scale {
 
     /// Whether the insertion along `line` crossed the chord between its ends before its
     /// contact `p`: the chord and the contour bound the pocket the line entered, so the first
-    /// thing it meets beyond the chord is the contour.
+    /// thing it meets beyond the chord is the contour. "Before" has `chord_tol_m` of slack
+    /// across the chord, whatever the angle the line meets it at: a contact within that of the
+    /// chord, between its ends, on a line that starts in front of it, is on it (a line nearly
+    /// along the chord reaches the chord's line long after it met a wall that runs a fraction of
+    /// a millimetre in front of it).
     pub fn crossed_chord(&self, area: &Area, line: &PassLine, p: Vec2) -> bool {
         let d = area.b - area.a;
         let below = -chord_frame(area, p).across;
@@ -63,7 +67,10 @@ impl Scale {
             let t = cross(area.a - start, d) / den;
             let u = cross(area.a - start, dir) / den;
             (0.0..1.0).contains(&u)
-                && (p - start).dot(&dir) >= t - self.chord_tol_m
+                && ((p - start).dot(&dir) >= t - self.chord_tol_m
+                    || (below < self.chord_tol_m
+                        && chord_frame(area, start).across > 0.0
+                        && self.between_ends(area, p)))
                 && !self.rounded_an_end(area, Segment::new(start + dir * t, p))
         }
     }
@@ -260,6 +267,33 @@ mod tests {
         // The same contact, found by a Theorem 1 line, is between the ends: it counts.
         let t1 = down_at(0.0, Acceptance::BetweenEnds);
         assert!(SCALE.accepts(&a, &t1, v2(0.0, -0.01)));
+    }
+
+    #[test]
+    fn a_wall_just_in_front_of_the_chord_counts_whatever_angle_the_line_meets_it_at() {
+        // A slanted wall running 0.6 mm in front of a 137 mm chord (sensed points lie a radius
+        // off the surface). A line 3 degrees off the chord reaches the chord's line about 10 mm
+        // after it met the wall: the wall point is on the chord, it counts.
+        let (a, b) = (v2(0.0, 0.0), v2(-0.0574, -0.124));
+        let area = Area::lid(a, b);
+        let u = (b - a).normalize();
+        let n = v2(-u.y, u.x); // the left of A -> B: the side the passes come from
+        let wall = a + u * 0.058 + n * 0.0006;
+        let line = beyond_chord(PassFamily::LidToMiddle, v2(0.004, 0.0), wall);
+        assert!(SCALE.accepts(&area, &line, wall));
+        // 1.5 mm in front of the chord is not on it, nor is the point past B on that side.
+        let before = a + u * 0.058 + n * 0.0015;
+        let steep = beyond_chord(PassFamily::LidToMiddle, v2(0.004, 0.0), before);
+        assert!(!SCALE.accepts(&area, &steep, before));
+        let past = a + u * 0.139 + n * 0.0006;
+        let late = beyond_chord(PassFamily::LidToMiddle, v2(0.004, 0.0), past);
+        assert!(!SCALE.accepts(&area, &late, past));
+        // A line that starts behind the chord and meets the contour there before it comes out
+        // through the chord never crossed it first.
+        let behind = a + u * 0.03 - n * 0.005;
+        let there = a + u * 0.06 - n * 0.0005;
+        let inside = beyond_chord(PassFamily::Fan, behind, there);
+        assert!(!SCALE.accepts(&area, &inside, there));
     }
 
     #[test]

@@ -134,12 +134,14 @@ impl TraceWatch {
             TraceControl::Stop
         };
         // Case 1: the tip has reached P_fin. (The probe's side passing by P_fin is not enough:
-        // the stretch between the tip and P_fin would be claimed untouched.)
+        // the stretch between the tip and P_fin would be claimed untouched. Nor is a tip that
+        // jumped there: the stretch it left out is not traced.)
         let tip = s.tip().map(|t| s.point_at(t.s_m));
         if let Some(p) = s.tip_point() {
             self.surface_now = Some(p);
         }
-        if tip.is_some_and(|t| (t - self.fin).norm() < self.reach_m) {
+        let came_on = |t: Vec2| (t - self.traced.last.contact).norm() <= self.jump_m;
+        if tip.is_some_and(|t| (t - self.fin).norm() < self.reach_m && came_on(t)) {
             return stop(self, TraceStop::Reached);
         }
         if self.stop_pushing && self.v.dot(&s.probe_dir) > 0.0 {
@@ -165,7 +167,7 @@ impl TraceWatch {
                 }
                 self.missing = 0;
                 if self.traced.surface.is_empty() {
-                    // An unsensed start (a felt touch): the line on the surface starts here.
+                    // An unsensed start (a touch that slid off): the line on the surface starts here.
                     self.traced.surface.extend(self.surface_now);
                 }
                 if (tip - *self.traced.line.last().unwrap()).norm() > self.spacing_m {
@@ -396,6 +398,26 @@ mod tests {
             follow_up(Case::Reached, Leg::First, &t, &PlannerConfig::default()),
             FollowUp::Done
         );
+    }
+
+    #[test]
+    fn a_tip_that_jumped_to_p_fin_has_not_traced_the_way_there() {
+        // Ten samples along the floor from the start (to x = -9 mm), then the tip lands beside
+        // P_fin (0.5 mm from it, x = -50 mm) with nothing sensed between: a jump, not Case 1,
+        // and the stretch it left out is not part of the line.
+        let mut s: Vec<Sensors> = (0..10).map(|i| tip_at(-0.001 * i as f64, -0.12)).collect();
+        s.push(tip_at(-0.0495, -0.1));
+        let (t, n) = run(watch(), &s);
+        assert_eq!(n, s.len());
+        assert!(matches!(t.stop, TraceStop::Jumped(_)), "{:?}", t.stop);
+        assert!(t.line.iter().all(|p| p.x > -0.01), "{:?}", t.line);
+        assert_ne!(classify(&t, &area(), &scale()), Case::Reached);
+        // Come on along the floor to the same sample, the tip has reached P_fin.
+        let s: Vec<Sensors> = (0..=50)
+            .map(|i| tip_at(-0.00099 * i as f64, -0.12 + 0.0004 * i as f64))
+            .collect();
+        let (t, _) = run(watch(), &s);
+        assert_eq!(t.stop, TraceStop::Reached);
     }
 
     #[test]

@@ -178,11 +178,17 @@ impl Run<'_> {
                 // The contact that stopped the blocked turn must be the tip's: the probe's side
                 // resting on the surface elsewhere blocks a turn as well, with the tip's end
                 // then in free space, off the surface.
+                // That contact is sensed on the surface: the point `W1` records.
                 let free = self.probe.rotation_freedom();
+                let felt = free.blocked.as_ref().and_then(tip_only);
                 if free.ccw_free != free.cw_free
-                    && free.blocked.as_ref().is_some_and(|b| tip_only(b).is_some())
+                    && let Some(felt) = felt
                 {
-                    return (PassOutcome::Tip(at_tip), Some(Fallback::FeltGraze));
+                    let touch = Posture {
+                        surface: felt.surface,
+                        ..at_tip
+                    };
+                    return (PassOutcome::Tip(touch), Some(Fallback::FeltGraze));
                 }
             }
             return (PassOutcome::Grazed(at_tip), rescued);

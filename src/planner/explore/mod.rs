@@ -188,7 +188,7 @@ impl Run<'_> {
     }
 
     /// Record `p` as a known point of the contour: in the planner's own (axis) contour, and in
-    /// `W1` when it was sensed on the surface (a felt touch's point stays the planner's).
+    /// `W1` when it was sensed on the surface (a felt touch's is where its blocked turn sensed it).
     fn know_point(&mut self, p: Posture) {
         self.w1_axis.push(vec![p.contact]);
         if let Some(on_surface) = p.surface {
