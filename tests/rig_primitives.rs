@@ -488,3 +488,56 @@ fn a_touch_that_does_not_hold_is_waited_for_at_most_a_tenth_of_a_second() {
     println!("20 degrees off the wall: {end:?}, holds {held}, {after_s:.3} s after the travel");
     assert!(end == MotionEnd::Contact && held);
 }
+
+/// Drive the probe, pointing straight down, at `speed` onto the V groove's right face. Returns
+/// whether the solver pushed on a contact across a gap wider than 0.3 mm before the tactile
+/// sensor reported a touch, and how far from the surface that first reported touch lies.
+fn first_touch(speed: f64) -> (bool, f64) {
+    use pullsense::sim::{Command, EndGoal};
+    let (w, mut rig) = rig_over("v-groove");
+    // The right face runs from (0, -0.08) to (0.1, 0): at x = 0.05 it is at y = -0.04.
+    let l = rig.arm().probe_m;
+    rig.reset(v2(0.05, l), -FRAC_PI_2).unwrap();
+    let start = rig.sensors().joint_pos;
+    let dt = rig.config().dt_s;
+    let threshold = rig.config().contact_threshold_n;
+    let mut pushed_across_a_gap = false;
+    for k in 1..=4000 {
+        let cmd = Command {
+            target: start + v2(0.0, -speed * dt * k as f64),
+            target_vel: v2(0.0, -speed),
+            end: EndGoal::Angle(-FRAC_PI_2),
+        };
+        let s = rig.step(cmd).clone();
+        pushed_across_a_gap |= rig
+            .contacts()
+            .iter()
+            .any(|c| c.normal_force_n >= threshold && c.gap_m > 3e-4);
+        if let Some(t) = s.tip() {
+            return (
+                pushed_across_a_gap,
+                w.surface().project(s.contact_point(t)).1,
+            );
+        }
+    }
+    panic!("the tip never touched");
+}
+
+#[test]
+fn a_tip_arriving_fast_is_reported_where_it_touches_not_where_the_solver_foresaw_it() {
+    // rapier pushes on contacts it predicts a step ahead; the tactile sensor reports only what
+    // touches (within `TOUCH_GAP_M`, 0.3 mm). Measured: from 1 m/s the solver pushed across a
+    // gap before the touch; the first touch reported lies 0.004, 0.08, 0.29 and 0.09 mm off the
+    // surface at 0.05, 1, 3 and 5 m/s (0.34 mm at 3 m/s when foreseen contacts were reported).
+    // The slow touches the planner makes are unaffected.
+    for speed in [0.05, 1.0, 3.0, 5.0] {
+        let (foreseen, off) = first_touch(speed);
+        assert!(
+            off < 3e-4,
+            "{speed} m/s: first touch {off} m off the surface"
+        );
+        if speed >= 3.0 {
+            assert!(foreseen, "{speed} m/s: no contact pushed on across a gap");
+        }
+    }
+}

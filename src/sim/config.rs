@@ -161,7 +161,7 @@ impl Default for RigConfig {
             angle_kp_nm_per_rad: 20.0,
             angle_kd_nms_per_rad: 0.2,
             tau0_nm: 0.3,
-            insert_speed_mps: 0.05,
+            insert_speed_mps: 0.075,
             approach_speed_mps: 0.2,
             approach_backoff_m: 0.005,
             trace_speed_mps: 0.1,

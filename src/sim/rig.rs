@@ -14,6 +14,14 @@ use rand_chacha::ChaCha8Rng;
 use rapier2d::prelude::Vector;
 use thiserror::Error;
 
+/// Largest gap at which a contact the solver pushes on is reported to the tactile sensor,
+/// metres. rapier predicts contacts ahead of the step (`normalized_prediction_distance`, 5 mm)
+/// and may already push on one across a gap the probe is closing fast: on sawtooth, a tip
+/// slipping off at 1.7 m/s was pushed on 2 mm short of the wall, and the trace recorded that
+/// point 0.38 mm off the surface. Resting and sliding contacts sit within 0.25 mm (the soft
+/// contact model's offset); a taxel reports only what touches.
+const TOUCH_GAP_M: f64 = 3e-4;
+
 /// Why a rig could not be built.
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
@@ -52,6 +60,8 @@ pub struct RigContact {
     pub force_on_probe: Vec2,
     /// Penetration depth (positive when overlapping), metres.
     pub penetration_m: f64,
+    /// Gap between the probe and the surface at the contact (positive when apart), metres.
+    pub gap_m: f64,
     /// Distance from the end joint along the probe axis, metres.
     pub s_m: f64,
     /// Lateral offset of the contact from the probe axis, metres, positive to the left.
@@ -354,6 +364,7 @@ impl Rig {
                         normal_force_n: imp / dt,
                         force_on_probe: f,
                         penetration_m: (-sc.dist as f64).max(0.0),
+                        gap_m: (sc.dist as f64).max(0.0),
                         s_m: s,
                         face,
                         slip_mps: slip,
@@ -369,7 +380,7 @@ impl Rig {
         tactile.clear();
         for c in &contacts {
             let force = c.normal_force_n + self.gauss(self.cfg.force_noise_n);
-            if force < threshold {
+            if force < threshold || c.gap_m > TOUCH_GAP_M {
                 continue;
             }
             let s = if spacing > 0.0 {
