@@ -162,8 +162,9 @@ fn a_search_that_slides_round_a_corner_goes_back_and_the_pocket_past_it_is_not_c
     // the area along that wall closes in on the wall's lower corner; its insertion along the ray
     // through the corner slid round it and met the pocket's floor. Traced from there, the areas
     // were registered reversed and one was claimed W3 over the traced floor (measured before the
-    // rule: 58.9 mm false, 20% of the touchable length, at coverage 0.998).
-    let out = physics_world(&development_world(40022));
+    // rule: 58.9 mm false, 20% of the touchable length, at coverage 0.998). Found at 0.05 m/s
+    // insertions, the default then (at 0.075 m/s no search of this world rounds an end).
+    let out = at_insert_speed(&development_world(40022), 0.05);
     let rounded = out.exploration.as_ref().unwrap().counters.rounded_ends;
     assert!(rounded > 0, "no search rounded an end");
     let r = &out.record;
@@ -178,8 +179,9 @@ fn a_trace_whose_tip_skips_past_its_end_has_reached_it() {
     // came down 2 mm past A; registered from there, the stretch from A to that point was
     // reversed against the contour, and the areas that grew from it were claimed W3 (measured
     // before the rule: 50.9 mm false, 27% of the touchable length).
-    let r = &physics_world(&development_world(50078)).record;
-    // Measured with the rule: false W3 2.5 mm (1.3%), coverage 0.990.
+    let r = &at_insert_speed(&development_world(50078), 0.05).record;
+    // Measured with the rule at 0.05 m/s insertions (the default then): false W3 2.5 mm (1.3%),
+    // coverage 0.990.
     assert_meets_w3_and_coverage(r);
 }
 

@@ -180,19 +180,17 @@ fn the_end_joint_stays_in_the_lids_column_and_a_pass_that_never_started_is_no_ev
 }
 
 #[test]
-fn graze_lines_reach_past_a_corner_into_a_bent_slot() {
-    // random-mixed-100019: a slot bent to a blind end. The deepest lines into the bend graze the
-    // corner at its mouth from the far lid end; lines through the chord (pivot) meet the corner.
-    let w = common::world_of(&[
-        [-0.128795, 0.0],
-        [0.0, 0.0],
-        [0.014525, -0.040171],
-        [-0.032199, -0.057653],
-        [-0.020411, -0.08916],
-        [0.057474, -0.06002],
-        [0.035772, 0.0],
-        [0.121239, -0.009719],
-    ]);
+fn graze_lines_reach_past_a_corner_into_a_pocket() {
+    // random-mixed-100519: a pit with overhanging lips. Found on random-mixed-100019 (a slot bent
+    // to a blind end), which since the rule that measures the chord's slack across the chord is
+    // entered by other lines; here the pocket under the left lip is still reached only by the
+    // lines that graze its corner from the far lid end (measured without them: 31% false W3).
+    let w = pullsense::batch::random_worlds(pullsense::batch::RandomSpec {
+        count: 1,
+        family: pullsense::world::Family::Mixed,
+        seed: 100519,
+    })
+    .remove(0);
     let o = run(&w, Config::default());
     assert_eq!(o.record.status, RunStatus::Complete);
     assert!(false_w3_frac(&o) <= 0.02, "{}", false_w3_frac(&o));
