@@ -167,7 +167,8 @@ impl TraceWatch {
                 }
                 self.missing = 0;
                 if self.traced.surface.is_empty() {
-                    // An unsensed start (a touch that slid off): the line on the surface starts here.
+                    // An unsensed start (a touch that slid off): the line on the surface starts
+                    // here.
                     self.traced.surface.extend(self.surface_now);
                 }
                 if (tip - *self.traced.line.last().unwrap()).norm() > self.spacing_m {
