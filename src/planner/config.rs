@@ -88,17 +88,24 @@ pub enum Fallback {
     /// along a wall) is tried again from the same point with the joint moving nearly along the
     /// probe, turned `trace.hug_rad` away from the side the tip is pressed to.
     WallHug,
+    /// Before a `W3` verdict on an area whose two ends one probe posture found (its tip on one,
+    /// its side along the other), or when `Area(G) = 0`: the paper's second posture
+    /// (Definition 1). The probe turns about its tip, joint to the free side, by the widest of
+    /// `trace.tip_rotation_turns_rad` it reaches; Theorem 1's line of the `G` that makes is
+    /// flown. No turn reached: `Area(G) = 0` stands.
+    TipRotation,
 }
 
 impl Fallback {
     /// Every fallback, in the default order.
-    pub const ALL: [Fallback; 8] = [
+    pub const ALL: [Fallback; 9] = [
         Fallback::Reinsert,
         Fallback::FeltGraze,
         Fallback::GrazedTouch,
         Fallback::SideSplit,
         Fallback::FlushClose,
         Fallback::EndTraces,
+        Fallback::TipRotation,
         Fallback::TiltedRetry,
         Fallback::WallHug,
     ];
@@ -114,6 +121,7 @@ impl Fallback {
             Fallback::EndTraces => "end-traces",
             Fallback::TiltedRetry => "tilted-retry",
             Fallback::WallHug => "wall-hug",
+            Fallback::TipRotation => "tip-rotation",
         }
     }
 }
@@ -225,6 +233,9 @@ pub struct TraceConfig {
     /// `wall-hug`: the joint's direction off the probe's line, away from the pressed side,
     /// radians (0 < hug < `lean_rad`).
     pub hug_rad: f64,
+    /// `tip-rotation`: the turns of the one posture about its tip tried, smallest first,
+    /// radians (each > 0); the widest the probe reaches makes the second posture.
+    pub tip_rotation_turns_rad: Vec<f64>,
 }
 
 impl Default for TraceConfig {
@@ -239,6 +250,7 @@ impl Default for TraceConfig {
             max_continuations: 50,
             end_trace_turns_rad: vec![0.0, 0.05, 0.1],
             hug_rad: 0.1,
+            tip_rotation_turns_rad: vec![0.1, 0.2, 0.35, 0.5],
         }
     }
 }
@@ -427,6 +439,18 @@ impl PlannerConfig {
             return field(
                 "lines.graze_offsets_eps",
                 "holds an offset that is not a finite number > 0",
+                v.to_string(),
+            );
+        }
+        if let Some(v) = self
+            .trace
+            .tip_rotation_turns_rad
+            .iter()
+            .find(|v| !(v.is_finite() && **v > 0.0))
+        {
+            return field(
+                "trace.tip_rotation_turns_rad",
+                "holds a turn that is not a finite number > 0",
                 v.to_string(),
             );
         }

@@ -61,6 +61,11 @@ pub struct PlannerCounters {
     pub answered_lines: u64,
     /// Tracing motions from an end of an area that no pass reached, before a `W3` verdict.
     pub end_traces: u64,
+    /// Areas one posture found whose probe turned about its tip to a second posture
+    /// (`tip-rotation`), whether or not the line that made then entered them.
+    pub tip_rotations: u64,
+    /// Areas one posture found whose probe could not turn about its tip: `Area(G) = 0`.
+    pub tip_rotations_blocked: u64,
     /// Pass lines and re-approaches whose motions did not happen as commanded (a free move that
     /// did not reach its posture, an insertion that timed out or was blocked touching nothing).
     pub motion_failures: u64,

@@ -1,7 +1,7 @@
 //! The regions of the paper's local concave point search: `G` (Definition 1), `V` (Definition 3),
 //! the wedge `T` (Definition 4), the initial pass of Theorem 1 and the swing limits of Theorem 2.
 
-use super::area::{Area, v_side};
+use super::area::{Area, Destination, Posture, v_side};
 use crate::geometry::{Segment, Vec2, angle_of, cross, wrap_pi};
 
 /// The shape of `G`, the region swept between the two postures that found `A` and `B`.
@@ -39,6 +39,26 @@ pub fn g_region(area: &Area) -> GRegion {
         };
     }
     GRegion::Polygon(vec![pa.joint, area.a, area.b, pb.joint])
+}
+
+/// Definition 1's single posture: the end whose posture found both ends, its tip on that end
+/// and its side within `tol_m` of the other (the probe lay along the chord). A tip contact is
+/// one `probe_m` (within `tol_m`) from the joint. `None` when two postures found the ends.
+pub fn one_posture(area: &Area, probe_m: f64, tol_m: f64) -> Option<Destination> {
+    let found_both = |p: Option<Posture>, end: Vec2, other: Vec2| {
+        p.is_some_and(|p| {
+            (p.contact - end).norm() < tol_m
+                && (p.contact - p.joint).norm() > probe_m - tol_m
+                && Segment::new(p.joint, p.contact).distance_to(other) < tol_m
+        })
+    };
+    if found_both(area.posture_a, area.a, area.b) {
+        Some(Destination::A)
+    } else if found_both(area.posture_b, area.b, area.a) {
+        Some(Destination::B)
+    } else {
+        None
+    }
 }
 
 /// The point where two segments cross, if they do at one point.
@@ -239,6 +259,44 @@ mod tests {
         };
         assert_eq!(g_region(&area), GRegion::Segment);
         assert!(initial_pass(&area, lid()).is_none());
+    }
+
+    #[test]
+    fn one_posture_is_a_tip_on_one_end_and_a_side_along_the_other() {
+        // A 0.2 m probe pointing down-right, its tip on B, its side passing A.
+        let joint = v2(-0.1, 0.1);
+        let b = v2(0.1, -0.1);
+        let a = joint + (b - joint) * 0.8 + v2(0.0005, 0.0);
+        let probe_m = (b - joint).norm();
+        let tip_on_b = Posture::new(joint, b);
+        let area = Area {
+            a,
+            b,
+            posture_a: Some(Posture::new(joint + (a - b), a)),
+            posture_b: Some(tip_on_b),
+        };
+        assert_eq!(one_posture(&area, probe_m, 0.002), Some(Destination::B));
+        // The same posture for both ends (G a segment): still the one whose tip is on B.
+        let same = Area {
+            posture_a: Some(tip_on_b),
+            ..area
+        };
+        assert_eq!(g_region(&same), GRegion::Segment);
+        assert_eq!(one_posture(&same, probe_m, 0.002), Some(Destination::B));
+        // Two postures from either side: no single posture.
+        let two = Area {
+            a: v2(-0.05, -0.1),
+            b: v2(0.05, -0.1),
+            posture_a: Some(Posture::new(v2(-0.15, 0.1), v2(-0.05, -0.1))),
+            posture_b: Some(Posture::new(v2(0.15, 0.1), v2(0.05, -0.1))),
+        };
+        assert_eq!(one_posture(&two, (v2(0.1, 0.2)).norm(), 0.002), None);
+        // A side 5 mm off the other end is not along it.
+        let off = Area {
+            a: a + v2(0.0, 0.005),
+            ..area
+        };
+        assert_eq!(one_posture(&off, probe_m, 0.002), None);
     }
 
     #[test]

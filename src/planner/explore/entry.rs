@@ -122,7 +122,11 @@ impl Run<'_> {
     /// One pass: move above the lid on the line and insert (again, if the touch did not last
     /// and `reinsert` is on; then feel for the face, if `felt-graze` is on). Also which of
     /// those fallbacks made the outcome, if one did.
-    fn pass(&mut self, lid: Segment, line: &PassLine) -> (PassOutcome, Option<Fallback>) {
+    pub(super) fn pass(
+        &mut self,
+        lid: Segment,
+        line: &PassLine,
+    ) -> (PassOutcome, Option<Fallback>) {
         let l = self.probe_m();
         let dir = line.direction();
         let dive = -dir.dot(&lid_up(lid));

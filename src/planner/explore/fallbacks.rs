@@ -77,6 +77,7 @@ impl Run<'_> {
                     Rescue::Nothing
                 }
             }
+            Fallback::TipRotation => self.tip_rotation(area, lid),
         }
     }
 

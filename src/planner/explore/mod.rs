@@ -19,10 +19,11 @@ mod evidence;
 mod fallbacks;
 mod motion;
 pub mod passes;
+mod rotation;
 mod trace;
 
 use super::area::{Area, Posture};
-use super::config::{AreaOrder, PlannerConfig};
+use super::config::{AreaOrder, Fallback, PlannerConfig};
 use super::exploration::{Exploration, FoundBy};
 use super::known;
 use super::reason::Reason;
@@ -248,8 +249,13 @@ impl Run<'_> {
         }
         let repeat = self.repeats(&area);
         let Some(entry) = theorem1_entry(&area, lid) else {
-            // Area(G) = 0: no other way in (paper 4.2.1).
-            self.w3(&area);
+            // One posture found both ends and `G` is a segment: unless the probe turns about
+            // its tip to a second posture that enters the area, `Area(G) = 0` and there is no
+            // other way in (paper 4.2.1).
+            match self.rotated_entry(&area, lid) {
+                Some(p) => self.enter_at(&area, lid, p, repeat, stack),
+                None => self.w3(&area),
+            }
             return;
         };
         let cfg = self.cfg.lines.clone();
@@ -293,19 +299,46 @@ impl Run<'_> {
                 p
             }
         };
+        self.enter_at(&area, lid, first, repeat, stack);
+    }
+
+    /// `tip-rotation` where `Area(G) = 0` (when it is in use): the point its line found.
+    fn rotated_entry(&mut self, area: &Area, lid: Segment) -> Option<Posture> {
+        if !self.cfg.uses(Fallback::TipRotation) {
+            return None;
+        }
+        match self.tip_rotation(area, lid) {
+            Rescue::Entered(p) => {
+                self.out.found_by.fallback(Fallback::TipRotation);
+                Some(p)
+            }
+            Rescue::Done | Rescue::Nothing => None,
+        }
+    }
+
+    /// Go on from `first`, a new point of `area` (seen `repeat` times before): the escape on
+    /// repetition, else the local concave point search and tracing.
+    fn enter_at(
+        &mut self,
+        area: &Area,
+        lid: Segment,
+        first: Posture,
+        repeat: usize,
+        stack: &mut Vec<Area>,
+    ) {
         if repeat >= self.cfg.repeat_limit {
             // Infinite-loop escape: split at the new contact and go on with the halves.
             self.out.counters.escapes += 1;
-            self.split(&area, first, stack);
+            self.split(area, first, stack);
             return;
         }
-        match self.bisection(&area, lid, first) {
+        match self.bisection(area, lid, first) {
             Search::Found(d_posture, state) => {
-                self.trace_from(&area, lid, d_posture, state, stack);
+                self.trace_from(area, lid, d_posture, state, stack);
             }
             // Back in the area is out of reach from where the tip is: the points the search
             // found there are known, and the area splits at the latest of them.
-            Search::LeftArea(p) => self.split(&area, p, stack),
+            Search::LeftArea(p) => self.split(area, p, stack),
         }
     }
 }
@@ -313,7 +346,7 @@ impl Run<'_> {
 /// Theorem 1's line into `area`, or its stand-in when the lid misses `G ∩ V` (the postures
 /// leave it barely above the lid: aim at `AB`'s middle from the lid point nearest to it, and
 /// let the passes decide); `None` when `Area(G) = 0`.
-fn theorem1_entry(area: &Area, lid: Segment) -> Option<Entry> {
+pub(super) fn theorem1_entry(area: &Area, lid: Segment) -> Option<Entry> {
     match (initial_pass(area, lid), g_region(area)) {
         (Some(p), _) => Some(Entry::Theorem1(p)),
         (None, GRegion::Segment) => None,

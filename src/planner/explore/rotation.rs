@@ -1,0 +1,154 @@
+//! `tip-rotation`: the paper's second posture (Definition 1) for an area whose two ends one probe
+//! posture found, made by turning the probe about its tip before `Area(G) = 0` is believed.
+
+use super::super::area::{Area, Destination, Posture, v_side};
+use super::super::config::PassFamily;
+use super::super::regions::one_posture;
+use super::Run;
+use super::entry::PassOutcome;
+use super::fallbacks::Rescue;
+use super::motion::{Line, Touch};
+use super::passes::{Acceptance, Entry, PassLine};
+use crate::geometry::{Segment, angle_of, turned};
+use crate::probe::{Face, Insertion, MotionEnd, Probe as _};
+
+impl Run<'_> {
+    /// Before `Area(G) = 0` is believed for an area whose two ends one posture found (its tip on
+    /// one, its side along the other; [`one_posture`]): the second posture by turning the probe
+    /// about its tip ([`Run::second_posture`]), and the Theorem 1 line of the `G` the two
+    /// postures bound (or its stand-in when the lid misses `G ∩ V`), flown as a pass.
+    /// `Entered` with the contact that line found between the ends; `Nothing` when no posture
+    /// found both ends, when the probe cannot turn (`Area(G) = 0`: the verdict stands), or when
+    /// the line finds nothing new.
+    pub(super) fn tip_rotation(&mut self, area: &Area, lid: Segment) -> Rescue {
+        let Some(end) = one_posture(area, self.probe_m(), self.scale.eps) else {
+            return Rescue::Nothing;
+        };
+        let Some(q) = self.second_posture(area, lid, end) else {
+            return Rescue::Nothing;
+        };
+        let rotated = match end {
+            Destination::A => Area {
+                posture_a: Some(q),
+                ..*area
+            },
+            Destination::B => Area {
+                posture_b: Some(q),
+                ..*area
+            },
+        };
+        let Some(entry) = super::theorem1_entry(&rotated, lid) else {
+            return Rescue::Nothing;
+        };
+        let (family, pass) = match entry {
+            Entry::Theorem1(p) => (PassFamily::Theorem1, p),
+            Entry::GvMiss(p) => (PassFamily::GvMiss, p),
+        };
+        let line = PassLine {
+            family,
+            on_lid: pass.on_lid,
+            aim: pass.aim,
+            accept: Acceptance::BetweenEnds,
+        };
+        match self.pass(lid, &line).0 {
+            PassOutcome::Tip(p)
+                if self.scale.accepts(area, &line, p.contact)
+                    && !self.scale.at_a_lid_end(lid, p.surface.unwrap_or(p.contact)) =>
+            {
+                Rescue::Entered(p)
+            }
+            _ => Rescue::Nothing,
+        }
+    }
+
+    /// Turn the probe whose tip found `area`'s end `end` about that tip, the joint to the free
+    /// side of the chord so its side lifts off the other end, through
+    /// `trace.tip_rotation_turns_rad`: the posture at the widest turn whose tip landed on the
+    /// end again, touching nothing else. `None` when the probe could not turn at all (or not
+    /// get back on the end). The paper rotates until contact; here each step backs the tip off
+    /// `motion.reapproach_back_m`, moves the joint round the arc to the next turn and inserts
+    /// again, and the first step that meets anything, or whose tip lands elsewhere, ends it.
+    fn second_posture(&mut self, area: &Area, lid: Segment, end: Destination) -> Option<Posture> {
+        let l = self.probe_m();
+        let p = self.end_posture(area, end);
+        let t0 = (p.contact - p.joint).normalize();
+        let v = |a: f64| v_side(area.a, area.b, p.contact - turned(t0, a) * l);
+        let side = if v(0.01) >= v(-0.01) { 1.0 } else { -1.0 };
+        // Back on the end along the posture's own line, or, where that line's probe meets the
+        // other end on the way in (a round probe passes it within its radius), along the line
+        // of the first turn.
+        let turns = self.cfg.trace.tip_rotation_turns_rad.clone();
+        let mut entered = None;
+        for turn in std::iter::once(0.0).chain(turns.first().copied()) {
+            let line = if turn == 0.0 { Line::Own } else { Line::Turned };
+            let t = turned(t0, side * turn);
+            if let Some(q) = self.reapproach(lid, p, t, line, Touch::MustHold) {
+                entered = Some((q, turn));
+                break;
+            }
+        }
+        let (mut second, first) = entered?;
+        let back = self.cfg.motion.reapproach_back_m;
+        let tol = self.cfg.motion.reapproach_tol_eps * self.scale.eps;
+        let at = |turn: f64| {
+            let t = turned(t0, side * turn);
+            (p.contact - t * (l + back), angle_of(t))
+        };
+        // The turns the tip landed on the end at, from the line the probe came in on.
+        let mut reached = vec![first];
+        // Whether the probe is off the last turn reached (a step that failed leaves it between).
+        let mut away = false;
+        for turn in turns.into_iter().filter(|&t| t > first) {
+            if self.over_budget() {
+                break;
+            }
+            let (joint, angle) = at(turn);
+            let moved = self.probe.move_free(back, joint, angle).end;
+            self.evidence
+                .record(matches!(moved, MotionEnd::Timeout | MotionEnd::Blocked).then_some(moved));
+            away = true;
+            if moved != MotionEnd::Limit {
+                break;
+            }
+            let ins = self.probe.insert(Insertion::slow(back + tol));
+            let s = self.probe.sensors();
+            let stuck = matches!(ins.end, MotionEnd::Timeout | MotionEnd::Blocked);
+            self.evidence
+                .record((stuck && !s.in_contact()).then_some(ins.end));
+            let only_tip = s.contacts.iter().all(|c| c.face == Face::Tip);
+            match Posture::tip(s) {
+                Some(q) if only_tip && (q.contact - p.contact).norm() < tol => {
+                    second = q;
+                    reached.push(turn);
+                    away = false;
+                }
+                _ => break,
+            }
+        }
+        // Turn back to the line the probe came in on, which it can leave by (the rotated probe
+        // may have no way out along its own axis), through the turns it reached (from the
+        // widest, if the last step failed): one free move over a wide turn would cut the arc
+        // and drive the tip in. (On the posture's own line the probe's side lies along the
+        // other end again, so it may touch there.) A touch on the way back is no failed motion
+        // of the search; a motion that times out or is blocked is.
+        let mut way_back: Vec<f64> = reached.iter().rev().copied().collect();
+        if !away {
+            way_back.remove(0);
+        }
+        for turn in way_back {
+            let (joint, angle) = at(turn);
+            let home = self.probe.move_free(back, joint, angle).end;
+            self.evidence
+                .record(matches!(home, MotionEnd::Timeout | MotionEnd::Blocked).then_some(home));
+            if home != MotionEnd::Limit {
+                break;
+            }
+        }
+        if reached == [0.0] {
+            self.out.counters.tip_rotations_blocked += 1;
+            return None;
+        }
+        self.out.counters.tip_rotations += 1;
+        Some(second)
+    }
+}
