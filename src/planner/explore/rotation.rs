@@ -10,7 +10,7 @@ use super::fallbacks::Rescue;
 use super::motion::{Line, Touch};
 use super::passes::{Acceptance, Entry, PassLine};
 use crate::geometry::{Segment, angle_of, turned};
-use crate::probe::{Face, Insertion, MotionEnd, Probe as _};
+use crate::probe::{Face, Insertion, MotionEnd, Probe as _, Sensors};
 
 impl Run<'_> {
     /// Before `Area(G) = 0` is believed for an area whose two ends one posture found (its tip on
@@ -90,24 +90,30 @@ impl Run<'_> {
         let (mut second, first) = entered?;
         let back = self.cfg.motion.reapproach_back_m;
         let tol = self.cfg.motion.reapproach_tol_eps * self.scale.eps;
+        // A pose: end-joint position and probe angle.
         let at = |turn: f64| {
             let t = turned(t0, side * turn);
             (p.contact - t * (l + back), angle_of(t))
         };
-        // The turns the tip landed on the end at, from the line the probe came in on.
-        let mut reached = vec![first];
-        // Whether the probe is off the last turn reached (a step that failed leaves it between).
-        let mut away = false;
+        let backed_off = |s: &Sensors| (s.joint_pos - s.probe_dir * back, s.probe_angle());
+        // Each turn the tip landed on the end at, from the line the probe came in on: the pose
+        // it was inserted from and the pose `back` behind where the tip landed.
+        let mut reached = vec![(first, backed_off(self.probe.sensors()))];
+        let mut inserted_from = vec![at(first)];
+        // Where a failed step left the probe: `None` at the last turn reached, `Some(None)`
+        // stopped on the way to the next, `Some(Some(pose))` inserted from `pose` and landed
+        // elsewhere.
+        let mut failed = None;
         for turn in turns.into_iter().filter(|&t| t > first) {
             if self.over_budget() {
                 break;
             }
-            let (joint, angle) = at(turn);
-            let moved = self.probe.move_free(back, joint, angle).end;
+            let from = at(turn);
+            let moved = self.probe.move_free(back, from.0, from.1).end;
             self.evidence
                 .record(matches!(moved, MotionEnd::Timeout | MotionEnd::Blocked).then_some(moved));
-            away = true;
             if moved != MotionEnd::Limit {
+                failed = Some(None);
                 break;
             }
             let ins = self.probe.insert(Insertion::slow(back + tol));
@@ -119,32 +125,40 @@ impl Run<'_> {
             match Posture::tip(s) {
                 Some(q) if only_tip && (q.contact - p.contact).norm() < tol => {
                     second = q;
-                    reached.push(turn);
-                    away = false;
+                    reached.push((turn, backed_off(s)));
+                    inserted_from.push(from);
                 }
-                _ => break,
+                _ => {
+                    failed = Some(Some(from));
+                    break;
+                }
             }
         }
         // Turn back to the line the probe came in on, which it can leave by (the rotated probe
-        // may have no way out along its own axis), through the turns it reached (from the
-        // widest, if the last step failed): one free move over a wide turn would cut the arc
-        // and drive the tip in. (On the posture's own line the probe's side lies along the
-        // other end again, so it may touch there.) A touch on the way back is no failed motion
-        // of the search; a motion that times out or is blocked is.
-        let mut way_back: Vec<f64> = reached.iter().rev().copied().collect();
-        if !away {
-            way_back.remove(0);
+        // may have no way out along its own axis), over the same path reversed: out along the
+        // axis to the pose the tip was inserted from, then round to the pose behind the turn
+        // before. Any other way back cuts the arc and may drive the tip or the side into the
+        // surface. A touch on the way back is no failed motion of the search; a motion that
+        // times out or is blocked is.
+        let mut way_back = Vec::new();
+        if let Some(Some(from)) = failed {
+            way_back.push(from);
         }
-        for turn in way_back {
-            let (joint, angle) = at(turn);
-            let home = self.probe.move_free(back, joint, angle).end;
+        way_back.push(reached[reached.len() - 1].1);
+        for i in (1..reached.len()).rev() {
+            way_back.push(inserted_from[i]);
+            way_back.push(reached[i - 1].1);
+        }
+        for (joint, angle) in way_back {
+            let home = self.probe.move_free(0.0, joint, angle).end;
             self.evidence
                 .record(matches!(home, MotionEnd::Timeout | MotionEnd::Blocked).then_some(home));
             if home != MotionEnd::Limit {
                 break;
             }
         }
-        if reached == [0.0] {
+        let turned_by = reached[reached.len() - 1].0;
+        if turned_by == 0.0 {
             self.out.counters.tip_rotations_blocked += 1;
             return None;
         }
