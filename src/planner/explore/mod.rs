@@ -6,9 +6,9 @@
 //!
 //! Each part is one file: [`passes`] (the pass-line families, pure), `entry` (running them),
 //! `accept` (which contacts count), `bisection`, `cases` (the tracing cases as values),
-//! `trace` (tracing legs), `fallbacks`, `motion` (free motion), `evidence` (a `W3` verdict
-//! rests on motions that happened) and `counted` (the probe wrapper that counts every
-//! primitive).
+//! `trace` (tracing legs), `fallbacks`, `rotation` (the turn about the tip for a one-posture
+//! area), `motion` (free motion), `evidence` (a `W3` verdict rests on motions that happened) and
+//! `counted` (the probe wrapper that counts every primitive).
 
 mod accept;
 mod bisection;
