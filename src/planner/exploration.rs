@@ -66,6 +66,9 @@ pub struct PlannerCounters {
     pub tip_rotations: u64,
     /// Areas one posture found whose probe could not turn about its tip: `Area(G) = 0`.
     pub tip_rotations_blocked: u64,
+    /// Get-clear ladders whose rungs all failed and that then moved the joint along the lid
+    /// into the lid's column (a joint a trace left under a lip at a lid end).
+    pub column_rungs: u64,
     /// Pass lines and re-approaches whose motions did not happen as commanded (a free move that
     /// did not reach its posture, an insertion that timed out or was blocked touching nothing).
     pub motion_failures: u64,

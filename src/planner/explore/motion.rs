@@ -63,7 +63,8 @@ impl Run<'_> {
         // retracting, or back off by the clearance first, whichever is free. A probe that
         // points up or lies flat cannot lift its tip by retracting; if its tip touches, a rise
         // would drag it along what it touches, so it backs off first (a pull: the tip trails),
-        // and no rung repeats the one before it.
+        // and no rung repeats the one before it. When every rung fails with the joint under a lip
+        // at a lid end, it moves into the lid's column first (`into_the_column`).
         let mut rungs: Vec<f64> = Vec::new();
         for attempt in 0..self.cfg.motion.get_clear_tries {
             let s = self.probe.sensors().clone();
@@ -84,6 +85,14 @@ impl Run<'_> {
             if failed.is_none() {
                 break;
             }
+        }
+        if failed.is_some()
+            && let Some(moved) = self.into_the_column(lid)
+        {
+            // Even a move that ended on a touch has taken the joint some way out from under the
+            // lip: the next free move starts from there.
+            failed = moved.err();
+            self.out.counters.column_rungs += 1;
         }
         // A posture below the lid's line is entered along its own axis, from the point of that
         // axis where the tip is `clear` above the lid's line: the line a sensed posture lay on
@@ -112,6 +121,38 @@ impl Run<'_> {
         }
         moved(self.probe.move_free(0.0, joint, angle).end);
         failed.map_or(Ok(()), Err)
+    }
+
+    /// The get-clear ladder's last rung, for an end joint below the lid's line within
+    /// `approach_clearance_m` of a lid end's column or outside it, where the ladder failed: a
+    /// joint that a trace left under a lip at the lid's end can neither retract nor rise past
+    /// the lip. Move it along the lid until it is `approach_clearance_m` inside the column, the
+    /// probe's angle kept, then rise until the probe is clear above the lid's line. `None` when
+    /// the joint is not there; `Ok` when both moves got there, else how the first that did not
+    /// ended.
+    fn into_the_column(&mut self, lid: Segment) -> Option<Result<(), MotionEnd>> {
+        let l = self.probe_m();
+        let clear = self.cfg.approach_clearance_m;
+        let up = lid_up(lid);
+        let along = (lid.b - lid.a).normalize();
+        let s = self.probe.sensors().clone();
+        let height = (s.joint_pos - lid.a).dot(&up);
+        let x = (s.joint_pos - lid.a).dot(&along);
+        let inside = x.clamp(clear, (lid.length() - clear).max(clear));
+        if height >= 0.0 || (inside - x).abs() < 1e-9 {
+            return None;
+        }
+        let shifted = s.joint_pos + along * (inside - x);
+        let angle = s.probe_angle();
+        let end = self.probe.move_through(0.0, shifted, angle).end;
+        if end != MotionEnd::Limit {
+            return Some(Err(end));
+        }
+        let high = shifted + up * (l + clear - height);
+        Some(match self.probe.move_through(0.0, high, angle).end {
+            MotionEnd::Limit => Ok(()),
+            end => Err(end),
+        })
     }
 
     /// Put the tip back on the point of posture `d` with the probe along `t`: through `F` to
