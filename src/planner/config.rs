@@ -430,29 +430,22 @@ impl PlannerConfig {
                 return field(name, "holds a fraction outside 0..=1", v.to_string());
             }
         }
-        if let Some(v) = self
-            .lines
-            .graze_offsets_eps
-            .iter()
-            .find(|v| !(v.is_finite() && **v > 0.0))
-        {
-            return field(
+        for (name, list, what) in [
+            (
                 "lines.graze_offsets_eps",
-                "holds an offset that is not a finite number > 0",
-                v.to_string(),
-            );
-        }
-        if let Some(v) = self
-            .trace
-            .tip_rotation_turns_rad
-            .iter()
-            .find(|v| !(v.is_finite() && **v > 0.0))
-        {
-            return field(
+                &self.lines.graze_offsets_eps,
+                "an offset",
+            ),
+            (
                 "trace.tip_rotation_turns_rad",
-                "holds a turn that is not a finite number > 0",
-                v.to_string(),
-            );
+                &self.trace.tip_rotation_turns_rad,
+                "a turn",
+            ),
+        ] {
+            if let Some(v) = list.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
+                let rule = format!("holds {what} that is not a finite number > 0");
+                return field(name, &rule, v.to_string());
+            }
         }
         if self.max_primitives == 0 || self.max_areas == 0 {
             return field(
@@ -514,6 +507,20 @@ mod tests {
             c.validate()
                 .unwrap_err()
                 .contains("planner.motion.divide_frac")
+        );
+        let mut c = PlannerConfig::default();
+        c.trace.tip_rotation_turns_rad = vec![0.1, 0.0];
+        let e = c.validate().unwrap_err();
+        assert!(
+            e.contains("planner.trace.tip_rotation_turns_rad") && e.contains("a turn"),
+            "{e}"
+        );
+        let mut c = PlannerConfig::default();
+        c.lines.graze_offsets_eps = vec![f64::NAN];
+        let e = c.validate().unwrap_err();
+        assert!(
+            e.contains("planner.lines.graze_offsets_eps") && e.contains("an offset"),
+            "{e}"
         );
     }
 }

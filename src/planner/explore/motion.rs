@@ -64,7 +64,7 @@ impl Run<'_> {
         // points up or lies flat cannot lift its tip by retracting; if its tip touches, a rise
         // would drag it along what it touches, so it backs off first (a pull: the tip trails),
         // and no rung repeats the one before it. When every rung fails with the joint under a lip
-        // at a lid end, it moves into the lid's column first (`into_the_column`).
+        // at a lid end, it moves into the lid's column first (`rise_through_the_column`).
         let mut rungs: Vec<f64> = Vec::new();
         for attempt in 0..self.cfg.motion.get_clear_tries {
             let s = self.probe.sensors().clone();
@@ -87,7 +87,7 @@ impl Run<'_> {
             }
         }
         if failed.is_some()
-            && let Some(moved) = self.into_the_column(lid)
+            && let Some(moved) = self.rise_through_the_column(lid)
         {
             // Even a move that ended on a touch has taken the joint some way out from under the
             // lip: the next free move starts from there.
@@ -130,7 +130,7 @@ impl Run<'_> {
     /// probe's angle kept, then rise until the probe is clear above the lid's line. `None` when
     /// the joint is not there; `Ok` when both moves got there, else how the first that did not
     /// ended.
-    fn into_the_column(&mut self, lid: Segment) -> Option<Result<(), MotionEnd>> {
+    fn rise_through_the_column(&mut self, lid: Segment) -> Option<Result<(), MotionEnd>> {
         let l = self.probe_m();
         let clear = self.cfg.approach_clearance_m;
         let up = lid_up(lid);
