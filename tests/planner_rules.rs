@@ -181,19 +181,21 @@ fn the_end_joint_stays_in_the_lids_column_and_a_pass_that_never_started_is_no_ev
 
 #[test]
 fn graze_lines_reach_past_a_corner_into_a_pocket() {
-    // random-mixed-100519: a pit with overhanging lips. Found on random-mixed-100019 (a slot bent
-    // to a blind end), which since the rule that measures the chord's slack across the chord is
-    // entered by other lines; here the pocket under the left lip is still reached only by the
-    // lines that graze its corner from the far lid end (measured without them: 31% false W3).
+    // random-mixed-100088. Found on random-mixed-100019 (a slot bent to a blind end), which since
+    // the rule that measures the chord's slack across the chord is entered by other lines; then
+    // shown on random-mixed-100519 (a pit with overhanging lips), which since the get-clear
+    // ladder's column rung is reached without them too. Here a stretch behind a corner is
+    // still reached only by the lines that graze it from inside a lid end (measured without
+    // them: 2.5% false W3, against 0.8% with them).
     let w = pullsense::batch::random_worlds(pullsense::batch::RandomSpec {
         count: 1,
         family: pullsense::world::Family::Mixed,
-        seed: 100519,
+        seed: 100088,
     })
     .remove(0);
     let o = run(&w, Config::default());
     assert_eq!(o.record.status, RunStatus::Complete);
-    assert!(false_w3_frac(&o) <= 0.02, "{}", false_w3_frac(&o));
+    assert!(false_w3_frac(&o) <= 0.01, "{}", false_w3_frac(&o));
     assert!(o.record.found_by.passes[&PassFamily::Graze] > 0);
     let mut off = Config::default();
     off.planner.passes.retain(|&p| p != PassFamily::Graze);
