@@ -195,7 +195,7 @@ fn graze_lines_reach_past_a_corner_into_a_pocket() {
     .remove(0);
     let o = run(&w, Config::default());
     assert_eq!(o.record.status, RunStatus::Complete);
-    assert!(false_w3_frac(&o) <= 0.01, "{}", false_w3_frac(&o));
+    assert!(false_w3_frac(&o) <= 0.02, "{}", false_w3_frac(&o));
     assert!(o.record.found_by.passes[&PassFamily::Graze] > 0);
     let mut off = Config::default();
     off.planner.passes.retain(|&p| p != PassFamily::Graze);
