@@ -2,14 +2,14 @@
 //! area is called non-reachable (`W3`). Each says why it exists; each is switched by name in
 //! `PlannerConfig::fallbacks` and counted in `found_by`.
 
-use super::super::area::{Area, Destination, Posture, v_side};
+use super::super::area::{Area, Destination, Posture};
 use super::super::config::Fallback;
 use super::super::tracing::pulling_directions;
 use super::Run;
 use super::accept::Scale;
 use super::cases::Leg;
 use super::entry::EntryResult;
-use super::motion::{Line, Touch};
+use super::motion::{Line, Touch, free_side_turn};
 use crate::geometry::{Segment, turned};
 
 /// What a fallback made of an unentered area.
@@ -95,10 +95,7 @@ impl Run<'_> {
             let l = self.probe_m();
             // The posture's own line first, then that line turned about the contact so the
             // joint moves to the free side (a line that grazed a corner on its way in clears it).
-            let side = {
-                let v = |a: f64| v_side(area.a, area.b, p.contact - turned(t0, a) * l);
-                if v(0.01) >= v(-0.01) { 1.0 } else { -1.0 }
-            };
+            let side = free_side_turn(area, p, l);
             for turn in self.cfg.trace.end_trace_turns_rad.clone() {
                 if self.over_budget() {
                     return false;

@@ -1,9 +1,9 @@
 //! Free motion: getting clear of the surface, crossing `F` above the lid, and re-approaching a
 //! known point (the ways between the sensing motions, which sense nothing and push nothing).
 
-use super::super::area::{Area, Destination, Posture};
+use super::super::area::{Area, Destination, Posture, v_side};
 use super::Run;
-use crate::geometry::{Segment, Vec2, angle_of, unit};
+use crate::geometry::{Segment, Vec2, angle_of, turned, unit};
 use crate::probe::Probe as _;
 use crate::probe::{Insertion, MotionEnd};
 
@@ -207,6 +207,15 @@ impl Run<'_> {
         let only_tip = s.contacts.iter().all(|c| c.face == crate::probe::Face::Tip);
         ((tip.contact - d.contact).norm() < tol && only_tip).then_some(tip)
     }
+}
+
+/// The sign of the turn of posture `p`'s line about its contact (`p.contact - joint` turned by a
+/// positive angle is counter-clockwise) that moves a probe of length `probe_m`'s joint to the
+/// free side of `area`'s chord: `1.0` or `-1.0`.
+pub(super) fn free_side_turn(area: &Area, p: Posture, probe_m: f64) -> f64 {
+    let t0 = (p.contact - p.joint).normalize();
+    let v = |a: f64| v_side(area.a, area.b, p.contact - turned(t0, a) * probe_m);
+    if v(0.01) >= v(-0.01) { 1.0 } else { -1.0 }
 }
 
 /// The get-clear ladder's retracts, in the order tried: a probe pointing down (`sink`, its

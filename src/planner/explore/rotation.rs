@@ -1,13 +1,13 @@
 //! `tip-rotation`: the paper's second posture (Definition 1) for an area whose two ends one probe
 //! posture found, made by turning the probe about its tip before `Area(G) = 0` is believed.
 
-use super::super::area::{Area, Destination, Posture, v_side};
+use super::super::area::{Area, Destination, Posture};
 use super::super::config::PassFamily;
 use super::super::regions::one_posture;
 use super::Run;
 use super::entry::PassOutcome;
 use super::fallbacks::Rescue;
-use super::motion::{Line, Touch};
+use super::motion::{Line, Touch, free_side_turn};
 use super::passes::{Acceptance, Entry, PassLine};
 use crate::geometry::{Segment, angle_of, turned};
 use crate::probe::{Face, Insertion, MotionEnd, Probe as _, Sensors};
@@ -72,8 +72,7 @@ impl Run<'_> {
         let l = self.probe_m();
         let p = self.end_posture(area, end);
         let t0 = (p.contact - p.joint).normalize();
-        let v = |a: f64| v_side(area.a, area.b, p.contact - turned(t0, a) * l);
-        let side = if v(0.01) >= v(-0.01) { 1.0 } else { -1.0 };
+        let side = free_side_turn(area, p, l);
         // Back on the end along the posture's own line, or, where that line's probe meets the
         // other end on the way in (a round probe passes it within its radius), along the line
         // of the first turn.
