@@ -4,7 +4,7 @@ use super::{Metrics, Reason, RunRecord, RunStatus, score};
 use crate::config::Config;
 use crate::ideal::IdealProbe;
 use crate::oracle::{Touchability, touchability};
-use crate::planner::naive::explore_naive;
+use crate::planner::naive::{NaiveSettings, explore_naive};
 use crate::planner::{Exploration, PlannerConfig, Status, TracingLaw, explore};
 use crate::probe::{ArmGeometry, Probe, Sensors};
 use crate::replay::{RecordConfig, Recorder, Recording, Tape, watch_rig};
@@ -216,9 +216,15 @@ fn run(
     let strategy = |probe: &mut dyn Probe| match settings.strategy {
         Strategy::Pulling => explore(probe, &lids, world.eps(), &with_law(TracingLaw::Pulling)),
         Strategy::Pushing => explore(probe, &lids, world.eps(), &with_law(TracingLaw::Pushing)),
-        Strategy::Naive => {
-            explore_naive(probe, &lids, world.eps(), cfg.planner.approach_clearance_m)
-        }
+        Strategy::Naive => explore_naive(
+            probe,
+            &lids,
+            &NaiveSettings {
+                eps: world.eps(),
+                approach_clearance_m: cfg.planner.approach_clearance_m,
+                lean_rad: cfg.planner.lean_rad,
+            },
+        ),
     };
     let plan = |probe: &mut dyn Probe| match tape {
         Some(tape) => strategy(&mut Recorder::new(probe, tape.clone())),
