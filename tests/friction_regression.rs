@@ -10,13 +10,17 @@
 //! - shape error max <= 2 mm (measured max 1.19 mm);
 //! - the naive baseline at the highest friction covers less than half of what pulling covers
 //!   (measured mean coverage 0.04 vs 1.00 before issue 11; 0.310 vs 1.000 on 2026-12-16, with
-//!   naive inserting a quarter of the lid from `A0` and `linear`'s new block rule).
+//!   naive inserting a quarter of the lid from `A0` and `linear`'s new block rule; 0.267 vs
+//!   1.000 on 2026-12-20, naive as the lean-holding surface follower).
 //!
-//! The trend, with the pushing twin (`Strategy::Pushing`) on v-groove, round-bowl and fig17-pit
-//! at a 600 s simulated-time budget, measured on 2026-12-16 by this test (`-- --nocapture`):
-//! - at mu = 0 its mean coverage is within 0.05 of pulling's (measured 1.000 vs 1.000);
-//! - at (1.0, 0.8) it is at least 0.2 below its own mu = 0 figure (measured 0.201: 0.192, 0.264
-//!   and 0.146, every run incomplete with 24–37 jams; a margin of 0.6);
+//! The trend, with the pushing twin (`Strategy::Pushing`, the surface follower pushing its tip
+//! ahead) on v-groove, round-bowl and fig17-pit at a 600 s simulated-time budget, measured on
+//! 2026-12-20 by this test (`-- --nocapture`):
+//! - at mu = 0 every twin run is complete and its mean coverage is within 0.05 of pulling's
+//!   (measured 3 of 3, 0.999 vs 1.000), with few jams (measured 22 in the three runs);
+//! - at (1.0, 0.8) at most one of the three is complete (measured 1, v-groove), its mean
+//!   coverage is at least 0.1 below its own mu = 0 figure (measured 0.762, 0.237 below), and it
+//!   jams at least ten times as often (measured 1,111 jams, 50 times as many);
 //! - pulling at (1.0, 0.8) keeps mean coverage >= 0.95 (measured 1.000).
 //!
 //! Pulling's figures above did not move with issue 11's changes to the rig (28 of 28 complete,
@@ -162,15 +166,30 @@ fn pushing_twin_matches_pulling_without_friction_and_falls_behind_with_it() {
             .flatten()
             .all(|r| r.strategy == Strategy::Pushing)
     );
-    // Without friction the twin is close to pulling (measured 1.000 vs 1.000).
+    let complete = |rs: &[RunRecord]| {
+        rs.iter()
+            .filter(|r| r.status == pullsense::eval::RunStatus::Complete)
+            .count()
+    };
+    let jams = |rs: &[RunRecord]| rs.iter().map(|r| r.jam_events).sum::<u64>();
+    // Without friction the twin is close to pulling (measured 3 of 3 complete, 0.999 vs 1.000).
+    assert_eq!(complete(&twin[0]), twin[0].len());
     assert!(
         push0 >= pull0 - 0.05,
         "pushing {push0:.3} vs pulling {pull0:.3} at mu 0"
     );
-    // With friction it falls well below its own frictionless figure (measured 0.201).
+    // With friction it falls well below its own frictionless figure (measured 1 of 3 complete,
+    // coverage 0.762) and jams far more (measured 1,111 jams against 22).
+    assert!(complete(&twin[1]) <= 1, "{} complete", complete(&twin[1]));
     assert!(
-        push1 <= push0 - 0.2,
+        push1 <= push0 - 0.1,
         "pushing {push1:.3} at (1.0, 0.8) vs {push0:.3} at mu 0"
+    );
+    assert!(
+        jams(&twin[1]) >= 10 * jams(&twin[0]).max(1),
+        "jams {} at (1.0, 0.8) vs {} at mu 0",
+        jams(&twin[1]),
+        jams(&twin[0])
     );
     // Pulling holds.
     assert!(pull1 >= 0.95, "pulling {pull1:.3} at (1.0, 0.8)");

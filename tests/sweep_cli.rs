@@ -1,5 +1,5 @@
 //! `pullsense sweep`'s lean and drive axes end to end: the grid order and the CSV columns, the
-//! naive baseline's single lean, the one-line refusals of bad values, a sharded and resumed lean
+//! lean reaching the naive baseline's follower, the one-line refusals of bad values, a sharded and resumed lean
 //! sweep that merges to the one-machine sweep, and the jam map and stick-slip pictures.
 
 mod common;
@@ -62,9 +62,9 @@ fn lean_and_drive_are_grid_axes_and_csv_columns() {
         ],
     );
     ok(&o);
-    // pushing: 2 friction × 2 leans × 2 tau0; naive reads no lean: 2 friction × 2 tau0.
+    // pushing and naive: 2 friction × 2 leans × 2 tau0 each.
     assert!(
-        text(&o.stdout).contains("sweep: 12 grid points × 1 worlds = 12 runs"),
+        text(&o.stdout).contains("sweep: 16 grid points × 1 worlds = 16 runs"),
         "{}",
         text(&o.stdout)
     );
@@ -106,18 +106,24 @@ fn lean_and_drive_are_grid_axes_and_csv_columns() {
             "pushing stiff 0.9 30.0 0.3",
             "pushing stiff 0.9 60.0 0.2",
             "pushing stiff 0.9 60.0 0.3",
-            "naive stiff 0.3 45.0 0.2",
-            "naive stiff 0.3 45.0 0.3",
-            "naive stiff 0.9 45.0 0.2",
-            "naive stiff 0.9 45.0 0.3",
+            "naive stiff 0.3 30.0 0.2",
+            "naive stiff 0.3 30.0 0.3",
+            "naive stiff 0.3 60.0 0.2",
+            "naive stiff 0.3 60.0 0.3",
+            "naive stiff 0.9 30.0 0.2",
+            "naive stiff 0.9 30.0 0.3",
+            "naive stiff 0.9 60.0 0.2",
+            "naive stiff 0.9 60.0 0.3",
         ]
     );
-    // The lean reaches the planner (the ideal backend has no friction, so only the lean moves
-    // its runs): the pushing twin's simulated time differs between the leans, not the frictions.
+    // The lean reaches the follower (the ideal backend has no friction, so only the lean moves
+    // its runs): the naive baseline's simulated time differs between the leans, not the
+    // frictions (measured 9.00 s at 30°, 9.08 s at 60°), and the twin's not with friction.
     let sim = |i: usize| rows[i][col("sim_time_mean_s")].clone();
-    assert_ne!(sim(0), sim(2));
+    assert_ne!(sim(8), sim(10));
+    assert_eq!(sim(8), sim(12));
+    assert_eq!(sim(10), sim(14));
     assert_eq!(sim(0), sim(4));
-    assert_eq!(sim(2), sim(6));
     // One band per strategy, friction and drive, over tau0 × lean.
     let b = bands(&o);
     assert_eq!(b.len(), 1 + 4, "{b:?}");
@@ -127,7 +133,7 @@ fn lean_and_drive_are_grid_axes_and_csv_columns() {
             && b[1].contains("(0.3, 60)"),
         "{b:?}"
     );
-    assert!(b[3].contains("naive mu_s 0.3") && b[3].contains("(0.2, 45)"));
+    assert!(b[3].contains("naive mu_s 0.3") && b[3].contains("(0.2, 30)"));
     // The pictures are SVG and say what they show.
     for p in [&plot, &jam, &slip] {
         let svg = std::fs::read_to_string(p).unwrap();

@@ -19,9 +19,10 @@ pub struct GridPoint {
     pub mu_s: f64,
     /// Kinetic friction.
     pub mu_k: f64,
-    /// The planner's tracing lean (`PlannerConfig::lean_rad`), degrees: the angle between the
-    /// end joint's velocity and the probe while tracing. `naive` does not read it (its point
-    /// carries the config's value).
+    /// The tracing lean (`PlannerConfig::lean_rad`), degrees: for `pulling`, the angle between
+    /// the end joint's velocity and the probe while tracing; for `pushing` and `naive`, the
+    /// angle the surface follower holds the probe at from the surface's tangent (the way it
+    /// moves). A pushed probe on a straight stretch is at `90° − lean` from the normal.
     pub lean_deg: f64,
     /// Reference torque, N·m.
     pub tau0: f64,

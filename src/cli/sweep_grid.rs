@@ -23,10 +23,11 @@ pub struct GridArgs {
     /// Reference torques, N·m: a,b,c or START:STOP:N.
     #[arg(long, value_name = "LIST")]
     tau0: String,
-    /// Tracing leans in DEGREES, 0 < lean < 90 (the planner's `lean_rad`: the angle between the
-    /// end joint's velocity and the probe while tracing, so a pushed probe on a flat surface is
-    /// at 90° − lean from its normal): a,b,c or START:STOP:N. Default: the config's lean. The
-    /// naive baseline has no lean: it runs once per point of the other axes, at the config's.
+    /// Tracing leans in DEGREES, 0 < lean < 90 (the planner's `lean_rad`: for pulling the angle
+    /// between the end joint's velocity and the probe while tracing; for pushing and naive the
+    /// angle the surface follower holds the probe at from the surface's tangent, so a pushed
+    /// probe on a straight stretch is at 90° − lean from its normal): a,b,c or START:STOP:N.
+    /// Default: the config's lean.
     #[arg(long, value_name = "LIST")]
     lean: Option<String>,
     /// Drives, comma-separated: stiff, compliant (the rig's Cartesian gain set, `rig.drive`).
@@ -125,15 +126,9 @@ pub fn grid(args: &GridArgs, config: &Config) -> anyhow::Result<Grid> {
         configs: Vec::new(),
     };
     for &strategy in &strategies {
-        // The naive baseline reads no lean: one point, not one copy per lean.
-        let leans = if strategy == Strategy::Naive {
-            &[None][..]
-        } else {
-            &leans[..]
-        };
         for &drive in &drives {
             for &(s, k) in &friction {
-                for &lean in leans {
+                for &lean in &leans {
                     for &t in &tau0 {
                         let mut c = config.clone();
                         set(&mut c, Some(s), Some(k), Some(t));

@@ -148,9 +148,11 @@ pub enum TracingLaw {
     /// `tau0 · sgn(v, t*)`, and Case 3 stops a trace the moment `v·t > 0`.
     #[default]
     Pulling,
-    /// The mirror: the probe is brought back to the point turned `lean_rad` towards the side it
-    /// heads for, so its tip leads; `v` at `lean_rad` from `+t` on that side (`v·t > 0`), the
-    /// same constant torque turning the tip onto the surface ahead, and no Case 3 stop.
+    /// The mirror: from the same point towards the same end, the tip leads (`v·t > 0`): the
+    /// surface follower ([`crate::planner::follower`]) turns the probe about its tip to
+    /// `lean_rad` from the surface's tangent on the far side of the normal and pushes it along
+    /// the surface segment by segment, the same constant torque pressing the tip onto the
+    /// surface ahead, and no Case 3 stop.
     Pushing,
 }
 
@@ -301,6 +303,8 @@ impl Default for MotionConfig {
 #[serde(deny_unknown_fields, default)]
 pub struct PlannerConfig {
     /// Lean of the tracing direction from `-t*`, radians (inside `K`, so `v·t* = -cos(lean)`).
+    /// The pushing twin and the naive baseline hold the probe at this angle from the surface's
+    /// tangent.
     pub lean_rad: f64,
     /// Most swing–divide–insert rounds of one bisection search.
     pub max_bisections: usize,

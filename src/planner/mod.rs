@@ -11,6 +11,8 @@
 //! - [`regions`]: `G` (quadrangle, two triangles, single posture), `V`, the wedge `T`, the initial
 //!   pass of Theorem 1 and the swing limits of Theorems 2–3;
 //! - [`known`]: whether the sensed contour already joins an area's ends;
+//! - [`follower`]: the lean-holding surface follower (the naive baseline's law and the pushing
+//!   twin's legs);
 //! - [`tracing`]: the final state `(Y1, Y2)` of Definition 5 and the choice of `v ∈ K` and of the
 //!   torque sign of Theorem 4.
 
@@ -18,6 +20,7 @@ pub mod area;
 pub mod config;
 pub mod exploration;
 pub mod explore;
+pub mod follower;
 pub mod known;
 pub mod naive;
 pub mod primitive_time;

@@ -111,31 +111,22 @@ pub fn hugging(choice: TraceChoice, t: Vec2, hug: f64) -> TraceChoice {
     }
 }
 
-/// The pushing twin of a pulling choice made at probe direction `t`: the posture to come back to
-/// the point with (`t` turned `lean` towards the side `choice` heads for, so the tip leads) and
-/// the motion from it (`v` at `lean` from that posture's `+t` on the same side, so `v·t > 0`;
-/// the torque turns the probe away from `v`, pressing the tip onto the surface ahead, the
-/// torque that holds a leading tip down as Theorem 4's holds a trailing one). Same destination.
-pub fn pushing_twin(t: Vec2, choice: TraceChoice, lean: f64) -> (Vec2, TraceChoice) {
+/// Where the pushing twin's follower starts from a pulling choice made at probe direction `t`:
+/// `v` across the probe towards the side `choice` heads for, the torque turning the tip that way
+/// (ahead), the same destination. The follower then turns the probe to lean ahead.
+pub fn pushing_start(t: Vec2, choice: TraceChoice) -> TraceChoice {
     let t = t.normalize();
-    // The side the pulling motion heads for, perpendicular to the probe.
     let lateral = choice.v - t * choice.v.dot(&t);
-    let l = if lateral.norm() > 1e-9 {
+    let v = if lateral.norm() > 1e-9 {
         lateral.normalize()
     } else {
         Vec2::new(-t.y, t.x)
     };
-    let (c, s) = (lean.cos(), lean.sin());
-    let posture = t * c + l * s;
-    let v = (t * (2.0 * lean).cos() + l * (2.0 * lean).sin()).normalize();
-    let twin = TraceChoice {
+    TraceChoice {
         v,
-        // Code convention: turning `posture` away from `v` is the sense of `-cross(posture, v)`
-        // = `cross(v, posture)`.
-        torque_sign: cross(v, posture).signum(),
+        torque_sign: cross(t, v).signum(),
         dest: choice.dest,
-    };
-    (posture, twin)
+    }
 }
 
 /// The tracing motions Theorem 4 allows from a final state (in order: towards `A`, then `B`).
@@ -171,29 +162,18 @@ mod tests {
     }
 
     #[test]
-    fn the_pushing_twin_leans_ahead_and_presses_the_tip_down() {
-        // Probe straight down; the pulling motion towards B goes up-right.
+    fn the_pushing_twin_starts_across_the_probe_towards_the_destination_turning_the_tip_ahead() {
+        // Probe straight down; the pulling motion towards B goes up-right, towards A up-left.
         let t = v2(0.0, -1.0);
-        let l = std::f64::consts::FRAC_PI_4;
-        let (to_b, to_a) = pulling_directions(t, l);
-        let (pb, push_b) = pushing_twin(t, to_b, l);
-        let (pa, push_a) = pushing_twin(t, to_a, l);
-        // The tip leads: the posture leans towards the destination and the motion pushes.
-        assert!(pb.x > 0.0 && pa.x < 0.0);
-        assert!(push_b.v.dot(&pb) > 0.5 && push_a.v.dot(&pa) > 0.5);
-        // At 45° the joint moves level, towards the destination.
-        assert!((push_b.v - v2(1.0, 0.0)).norm() < 1e-9);
-        assert!((push_a.v - v2(-1.0, 0.0)).norm() < 1e-9);
+        let (to_b, to_a) = pulling_directions(t, std::f64::consts::FRAC_PI_4);
+        let (push_b, push_a) = (pushing_start(t, to_b), pushing_start(t, to_a));
+        assert!((push_b.v - v2(1.0, 0.0)).norm() < 1e-12);
+        assert!((push_a.v - v2(-1.0, 0.0)).norm() < 1e-12);
         assert_eq!((push_a.dest, push_b.dest), (Destination::A, Destination::B));
-        // The torque turns the tip down onto the floor ahead: clockwise when heading right,
-        // the opposite of the pulling torque towards the same side.
-        assert_eq!(push_b.torque_sign, -1.0);
-        assert_eq!(push_a.torque_sign, 1.0);
-        assert_eq!(push_b.torque_sign, -to_b.torque_sign);
-        // Turning the posture by the torque's sign moves the tip towards the floor (down).
-        let turn = |p: Vec2, sgn: f64| v2(-p.y, p.x) * sgn;
-        assert!(turn(pb, push_b.torque_sign).y < 0.0);
-        assert!(turn(pa, push_a.torque_sign).y < 0.0);
+        // The tip is turned ahead (counter-clockwise turns a downward tip towards +x), the sense
+        // the follower gives a probe standing on the normal.
+        assert_eq!((push_b.torque_sign, push_a.torque_sign), (1.0, -1.0));
+        assert_eq!(push_b.torque_sign, to_b.torque_sign);
     }
 
     #[test]

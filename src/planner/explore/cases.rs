@@ -217,6 +217,16 @@ impl TraceWatch {
         TraceControl::Stop
     }
 
+    /// The contact points traced so far, on the probe's axis.
+    pub fn line(&self) -> &[Vec2] {
+        &self.traced.line
+    }
+
+    /// The last contact traced, on the probe's axis.
+    pub fn last_contact(&self) -> Vec2 {
+        self.traced.last.contact
+    }
+
     /// What was traced; a reached `P_fin` ends the line.
     pub fn finish(mut self) -> Traced {
         if self.traced.stop == TraceStop::Reached {

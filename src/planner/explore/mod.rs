@@ -19,6 +19,7 @@ mod evidence;
 mod fallbacks;
 mod motion;
 pub mod passes;
+mod push;
 mod rotation;
 mod trace;
 

@@ -7,7 +7,7 @@ use super::super::area::{Area, Destination, Posture};
 use super::super::config::{Fallback, TracingLaw};
 use super::super::exploration::Case;
 use super::super::tracing::{
-    FinalState, TraceChoice, hugging, pulling_directions, pushing_twin, tracing_plan,
+    FinalState, TraceChoice, hugging, pulling_directions, pushing_start, tracing_plan,
 };
 use super::Run;
 use super::cases::{FollowUp, Leg, TraceStop, TraceWatch, classify, follow_up, left_of_way};
@@ -78,16 +78,7 @@ impl Run<'_> {
             TracingLaw::Pulling => (d, choice),
             TracingLaw::Pushing => {
                 let t = (d.contact - d.joint).normalize();
-                let (posture, twin) = pushing_twin(t, choice, self.cfg.lean_rad);
-                match self.reapproach(lid, d, posture, Line::Turned, Touch::MustHold) {
-                    Some(p) => (p, twin),
-                    None if leg == Leg::FromEnd => return false,
-                    None => {
-                        let fin_posture = self.end_posture(area, choice.dest);
-                        self.push_area(Area::register(choice.dest, d, fin_posture), stack);
-                        return true;
-                    }
-                }
+                (d, pushing_start(t, choice))
             }
         };
         let TraceChoice {
@@ -104,14 +95,19 @@ impl Run<'_> {
         };
         let mut watch = TraceWatch::new(d, v, watched_fin, lid, &self.cfg, self.scale);
         let max_d = self.cfg.trace.max_travel_factor * ((area.a - area.b).norm() + self.probe_m());
-        self.probe.trace(
-            TraceCommand {
-                direction: v,
-                torque_sign,
-                max_distance_m: max_d,
-            },
-            &mut |s: &Sensors| watch.sample(s),
-        );
+        match self.cfg.tracing_law {
+            TracingLaw::Pulling => {
+                self.probe.trace(
+                    TraceCommand {
+                        direction: v,
+                        torque_sign,
+                        max_distance_m: max_d,
+                    },
+                    &mut |s: &Sensors| watch.sample(s),
+                );
+            }
+            TracingLaw::Pushing => self.push_along(&mut watch, v, max_d),
+        }
         let traced = watch.finish();
         // A jump is Case 2-1 when it lands inside what is left of the way, not anywhere in the
         // area.

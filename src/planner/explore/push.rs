@@ -1,0 +1,65 @@
+//! The pushing twin's tracing leg: the lean-holding surface follower ([`crate::planner::follower`])
+//! in segments under one [`TraceWatch`], the tip leading the end joint with the probe at
+//! `lean_rad` from the surface's tangent and pressed onto the surface, until the watch stops it.
+
+use super::super::follower::{SEGMENT_EPS, chord_normal, felt_normal, segment, tangent_towards};
+use super::Run;
+use super::cases::TraceWatch;
+use crate::geometry::Vec2;
+use crate::probe::Probe as _;
+use crate::probe::{MotionEnd, Sensors, TraceCommand};
+
+impl Run<'_> {
+    /// Push along the surface from the current posture, heading the way `v` points along it, for
+    /// at most `max_d` of joint travel. Each segment reads the surface's normal where the tip
+    /// touches (the round tip's contact; the chord of the traced line for a probe of no
+    /// thickness) and holds the probe at `lean_rad` from the tangent, tip ahead. The leg ends when the
+    /// watch stops it, its travel is spent, or a segment jams before the tip got `eps` on.
+    pub(super) fn push_along(&mut self, watch: &mut TraceWatch, v: Vec2, max_d: f64) {
+        let eps = self.scale.eps;
+        let seg = SEGMENT_EPS * eps;
+        let l = self.probe_m();
+        let lean = self.cfg.lean_rad;
+        let radius = self.probe.arm().probe_radius_m;
+        let mut along = v;
+        let mut felt = felt_normal(self.probe.sensors(), radius, along);
+        let mut gone = 0.0;
+        while gone < max_d {
+            let t = self.probe.sensors().probe_dir;
+            // Nothing felt yet: the probe's own axis stands in for the normal.
+            let m = felt
+                .or_else(|| chord_normal(watch.line(), t, 0.5 * seg))
+                .unwrap_or(t);
+            along = tangent_towards(m, along);
+            let cmd = segment(t, m, along, 1.0, lean, l, seg);
+            let from = watch.last_contact();
+            let mut normal = None;
+            let mut end = MotionEnd::Limit;
+            for piece in &cmd.pieces {
+                let out = self.probe.trace(
+                    TraceCommand {
+                        direction: piece.normalize(),
+                        torque_sign: cmd.torque_sign,
+                        max_distance_m: piece.norm().min(max_d - gone).max(1e-4),
+                    },
+                    &mut |s: &Sensors| {
+                        normal = felt_normal(s, radius, along).or(normal);
+                        watch.sample(s)
+                    },
+                );
+                gone += out.travelled.abs().max(1e-4);
+                end = out.end;
+                if end != MotionEnd::Limit || gone >= max_d {
+                    break;
+                }
+            }
+            felt = normal;
+            let gained = (watch.last_contact() - from).norm() >= eps;
+            match end {
+                MotionEnd::Limit => {}
+                MotionEnd::Blocked if gained => {}
+                _ => break,
+            }
+        }
+    }
+}
