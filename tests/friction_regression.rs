@@ -25,6 +25,8 @@
 //!
 //! Pulling's figures above did not move with issue 11's changes to the rig (28 of 28 complete,
 //! coverage min 0.995, shape error max 1.09 mm, pushing slide 0.00 mm, no jam).
+//! Re-measured on 2026-12-20: 28 of 28 complete, coverage min 0.994, shape error max 0.19 mm,
+//! pushing slide max 0.05 mm, no jam.
 
 mod common;
 
