@@ -22,7 +22,8 @@ impl Run<'_> {
         let lean = self.cfg.lean_rad;
         let radius = self.probe.arm().probe_radius_m;
         let mut along = v;
-        let mut felt = felt_normal(self.probe.sensors(), radius, along);
+        let mut felt = felt_normal(self.probe.sensors(), radius, along)
+            .or_else(|| self.known_normal(watch.last_contact(), eps));
         let mut gone = 0.0;
         while gone < max_d {
             let t = self.probe.sensors().probe_dir;
@@ -61,5 +62,29 @@ impl Run<'_> {
                 _ => break,
             }
         }
+    }
+
+    /// The surface's normal at `p` from the contour traced so far (on the probe's axis, pointing
+    /// the way the probe points): the direction of the traced stretch that passes within `eps`
+    /// of `p` over at least `eps` each way; none where no such stretch is known.
+    fn known_normal(&self, p: Vec2, eps: f64) -> Option<Vec2> {
+        let t = self.probe.sensors().probe_dir;
+        self.w1_axis
+            .iter()
+            .filter_map(|line| {
+                let (k, d) = line
+                    .iter()
+                    .enumerate()
+                    .map(|(k, q)| (k, (q - p).norm()))
+                    .min_by(|a, b| a.1.total_cmp(&b.1))?;
+                let back = line[..k].iter().rev().find(|q| (*q - p).norm() >= eps)?;
+                let ahead = line[k..].iter().find(|q| (*q - p).norm() >= eps)?;
+                (d <= eps).then(|| (d, *ahead - *back))
+            })
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+            .map(|(_, c)| {
+                let n = Vec2::new(-c.y, c.x).normalize();
+                if n.dot(&t) >= 0.0 { n } else { -n }
+            })
     }
 }

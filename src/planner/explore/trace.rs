@@ -1,7 +1,7 @@
 //! Phase 2, tracing by pulling (Theorem 4): the legs from the local concave point, each watched
 //! sample by sample, classified into the paper's cases and followed by the case's policy. Under
-//! the pushing law each leg first comes back to its point leaning the other way (its tip
-//! leading) and pushes; everything else is the same.
+//! the pushing law each leg starts from the same posture towards the same end and is flown by
+//! the surface follower with the tip leading (`push.rs`); everything else is the same.
 
 use super::super::area::{Area, Destination, Posture};
 use super::super::config::{Fallback, TracingLaw};
@@ -156,19 +156,10 @@ impl Run<'_> {
             FollowUp::TiltedRetry => {
                 if !self.over_budget() {
                     // Come back to the point with the probe tilted along the pulling direction
-                    // (the tip trailing) and try again. (The pushing law's own re-approach
-                    // turns that line back by the lean, so it retries from the line the probe
-                    // came in on, pushing at the lean from it: the posture is set there.)
+                    // (the tip trailing) and try again (under the pushing law, the follower
+                    // then turns the probe about its tip to lead).
                     let t = -choice.v;
-                    let back = match self.cfg.tracing_law {
-                        TracingLaw::Pulling => {
-                            self.reapproach(lid, d, t, Line::Turned, Touch::MustHold)
-                        }
-                        TracingLaw::Pushing => Some(Posture {
-                            joint: d.contact - t * self.probe_m(),
-                            ..d
-                        }),
-                    };
+                    let back = self.reapproach(lid, d, t, Line::Turned, Touch::MustHold);
                     if let Some(p) = back {
                         let (to_b, to_a) = pulling_directions(t, self.cfg.lean_rad);
                         let again = if dest == Destination::A { to_a } else { to_b };
