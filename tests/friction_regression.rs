@@ -17,10 +17,10 @@
 //! ahead) on v-groove, round-bowl and fig17-pit at a 600 s simulated-time budget, measured on
 //! 2026-12-20 by this test (`-- --nocapture`):
 //! - at mu = 0 every twin run is complete and its mean coverage is within 0.05 of pulling's
-//!   (measured 3 of 3, 0.999 vs 1.000), with few jams (measured 22 in the three runs);
+//!   (measured 3 of 3, 0.999 vs 1.000), with few jams (measured 13 in the three runs);
 //! - at (1.0, 0.8) at most one of the three is complete (measured 1, v-groove), its mean
-//!   coverage is at least 0.1 below its own mu = 0 figure (measured 0.762, 0.237 below), and it
-//!   jams at least ten times as often (measured 1,111 jams, 50 times as many);
+//!   coverage is at least 0.1 below its own mu = 0 figure (measured 0.784, 0.215 below), and it
+//!   jams at least ten times as often (measured 1,055 jams, 81 times as many);
 //! - pulling at (1.0, 0.8) keeps mean coverage >= 0.95 (measured 1.000).
 //!
 //! Pulling's figures above did not move with issue 11's changes to the rig (28 of 28 complete,
@@ -181,7 +181,7 @@ fn pushing_twin_matches_pulling_without_friction_and_falls_behind_with_it() {
         "pushing {push0:.3} vs pulling {pull0:.3} at mu 0"
     );
     // With friction it falls well below its own frictionless figure (measured 1 of 3 complete,
-    // coverage 0.762) and jams far more (measured 1,111 jams against 22).
+    // coverage 0.784) and jams far more (measured 1,055 jams against 13).
     assert!(complete(&twin[1]) <= 1, "{} complete", complete(&twin[1]));
     assert!(
         push1 <= push0 - 0.1,

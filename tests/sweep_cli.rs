@@ -1,6 +1,7 @@
 //! `pullsense sweep`'s lean and drive axes end to end: the grid order and the CSV columns, the
-//! lean reaching the naive baseline's follower, the one-line refusals of bad values, a sharded and resumed lean
-//! sweep that merges to the one-machine sweep, and the jam map and stick-slip pictures.
+//! lean reaching the naive baseline's follower, the one-line refusals of bad values, a sharded
+//! and resumed lean sweep that merges to the one-machine sweep, and the jam map and stick-slip
+//! pictures.
 
 mod common;
 

@@ -4,9 +4,9 @@
 //! Before each segment the surface's inward normal `m` is read where the tip touches
 //! ([`felt_normal`]: where on the round tip the contact sits; [`chord_normal`] for a probe of no
 //! thickness); the end joint then moves to where it would be with the tip one segment on along
-//! the tangent and the probe turned towards `lean` from the tangent, the angle between the probe
-//! and the way it moves as pulling's `lean_rad` is from the joint's velocity ([`segment`]), and the
-//! torque presses the tip onto the surface. With the tip leading the probe is pushed
+//! the tangent and the probe turned towards `lean` from the tangent (the angle between the probe
+//! and the way it moves, as pulling's `lean_rad` is from the joint's velocity; [`segment`]), and
+//! the torque presses the tip onto the surface. With the tip leading the probe is pushed
 //! (`v·t > 0`), with it trailing pulled.
 
 use crate::geometry::{Vec2, cross};
@@ -107,11 +107,11 @@ impl SegmentCommand {
 /// The segment from posture `t` on a surface (inward normal `m`, tangent `along` towards where
 /// the trace heads): the joint goes where it would be with the tip `seg` on along the tangent
 /// and the probe (length `l`) turned towards `lean` from the tangent on the `side` of the normal
-/// (`90° − lean` from the normal; by at most
-/// [`MAX_TURN_RAD`]), in straight pieces along that path. The torque presses the tip onto the surface: it turns the probe towards
-/// the normal (a trailing tip onto the wall it climbs, Theorem 4's torque; a leading one down
-/// onto the surface ahead, the pushing twin's); a probe on the normal or leaning to the other
-/// side has its tip turned towards `side`.
+/// (`90° − lean` from the normal; by at most [`MAX_TURN_RAD`]), in straight pieces along that
+/// path. The torque presses the tip onto the surface: it turns the probe towards the normal (a
+/// trailing tip onto the wall it climbs, Theorem 4's torque; a leading one down onto the surface
+/// ahead, the pushing twin's); a probe on the normal or leaning to the other side has its tip
+/// turned towards `side`.
 pub fn segment(
     t: Vec2,
     m: Vec2,

@@ -10,12 +10,12 @@
 //! sits; the chord of the last contacts for a probe of no thickness), and drives the end joint
 //! so that the tip moves one segment along the tangent while the probe turns towards `lean_rad`
 //! from the tangent (the angle between the probe and the way it moves, as the planner's lean is
-//! from the joint's velocity), on the side of the normal it already leans to; the torque `tau0` presses the
-//! tip onto the surface (it turns the probe towards the normal). From the insertion the probe
-//! stands on the slope, so one way its tip trails (pulled, Theorem 4's motion and torque) and
-//! the other way it leads (pushed: `v·t* > 0`), and nothing stops a push: friction can jam it
-//! (`tan phi < mu`, `phi` = `90° − lean` from the normal on a straight stretch). Where the tip leaves the surface the probe is inserted again
-//! along its axis. A side is done when the tip reaches its lid end, and has failed when a
+//! from the joint's velocity), on the side of the normal it already leans to; the torque `tau0`
+//! presses the tip onto the surface (it turns the probe towards the normal). From the insertion
+//! the probe stands on the slope, so one way its tip trails (pulled, Theorem 4's motion and
+//! torque) and the other way it leads (pushed: `v·t* > 0`), and nothing stops a push: friction
+//! can jam it (`tan phi < mu`, `phi` = `90° − lean` from the normal on a straight stretch). Where
+//! the tip leaves the surface the probe is inserted again along its axis. A side is done when the tip reaches its lid end, and has failed when a
 //! segment jams with the tip less than `eps` further on, the tip cannot find the surface again,
 //! or the distance budget runs out; the run is `complete` when both sides of every lid are done.
 //! It has no registration, bisection or `W3`. Like the pulling planner, it sees only the probe's

@@ -13,7 +13,8 @@ impl Run<'_> {
     /// Push along the surface from the current posture, heading the way `v` points along it, for
     /// at most `max_d` of joint travel. Each segment reads the surface's normal where the tip
     /// touches (the round tip's contact; the chord of the traced line for a probe of no
-    /// thickness) and holds the probe at `lean_rad` from the tangent, tip ahead. The leg ends when the
+    /// thickness; before anything is felt, the contour already traced there, else the probe's own
+    /// axis) and holds the probe at `lean_rad` from the tangent, tip ahead. The leg ends when the
     /// watch stops it, its travel is spent, or a segment jams before the tip got `eps` on.
     pub(super) fn push_along(&mut self, watch: &mut TraceWatch, v: Vec2, max_d: f64) {
         let eps = self.scale.eps;
