@@ -10,7 +10,7 @@
 //! (`v·t > 0`), with it trailing pulled.
 
 use crate::geometry::{Vec2, cross};
-use crate::probe::{Face, Sensors};
+use crate::probe::{Face, MotionEnd, Probe, Sensors, TraceCommand, TraceControl};
 
 /// Length of one segment, as a multiple of `eps`: the surface is read again after each. At
 /// 2 mm `eps` and 0.1 m/s a segment lasts 0.2 s, longer than the rig's 50 ms jam window, so a
@@ -102,6 +102,51 @@ impl SegmentCommand {
     pub fn step(&self) -> Vec2 {
         self.pieces.iter().sum()
     }
+
+    /// Fly the pieces one after the other as traces under the segment's torque, `sample`
+    /// watching every step, for at most `budget_m` of joint travel (each piece counts at least
+    /// 0.1 mm, so a stalled one still spends it); stops after a piece that did not end at its
+    /// limit.
+    pub fn fly(
+        &self,
+        probe: &mut dyn Probe,
+        budget_m: f64,
+        sample: &mut dyn FnMut(&Sensors) -> TraceControl,
+    ) -> Flown {
+        let mut flown = Flown {
+            end: MotionEnd::Limit,
+            spent_m: 0.0,
+            pieces: 0,
+        };
+        for piece in &self.pieces {
+            let out = probe.trace(
+                TraceCommand {
+                    direction: piece.normalize(),
+                    torque_sign: self.torque_sign,
+                    max_distance_m: piece.norm().min(budget_m - flown.spent_m).max(1e-4),
+                },
+                sample,
+            );
+            flown.spent_m += out.travelled.abs().max(1e-4);
+            flown.pieces += 1;
+            flown.end = out.end;
+            if flown.end != MotionEnd::Limit || flown.spent_m >= budget_m {
+                break;
+            }
+        }
+        flown
+    }
+}
+
+/// How a flown segment went.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Flown {
+    /// How its last piece ended.
+    pub end: MotionEnd,
+    /// The joint travel it spent, metres (at least 0.1 mm per piece).
+    pub spent_m: f64,
+    /// How many pieces (traces) it flew.
+    pub pieces: usize,
 }
 
 /// The segment from posture `t` on a surface (inward normal `m`, tangent `along` towards where

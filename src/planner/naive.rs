@@ -27,7 +27,7 @@ use super::follower::{
 };
 use super::reason::Reason;
 use crate::geometry::{Segment, Vec2};
-use crate::probe::{Insertion, MotionEnd, Probe, Sensors, TraceCommand, TraceControl};
+use crate::probe::{Insertion, MotionEnd, Probe, Sensors, TraceControl};
 
 /// Samples without a tip contact after which a trace counts as having left the surface.
 const LOST_SAMPLES: usize = 20;
@@ -204,23 +204,10 @@ impl Lid<'_> {
                     }
                 }
             };
-            let mut end_of = MotionEnd::Limit;
-            for piece in &cmd.pieces {
-                let out = self.probe.trace(
-                    TraceCommand {
-                        direction: piece.normalize(),
-                        torque_sign: cmd.torque_sign,
-                        max_distance_m: piece.norm(),
-                    },
-                    &mut watch,
-                );
-                self.out.counters.traces += 1;
-                travelled += out.travelled.abs();
-                end_of = out.end;
-                if end_of != MotionEnd::Limit {
-                    break;
-                }
-            }
+            let flown = cmd.fly(&mut *self.probe, f64::INFINITY, &mut watch);
+            self.out.counters.traces += flown.pieces as u64;
+            travelled += flown.spent_m;
+            let end_of = flown.end;
             self.note();
             // A jam ends the side unless the tip got at least `eps` on before it (then the next
             // segment starts from the surface as the tip feels it there, e.g. past a corner).

@@ -7,7 +7,7 @@ use super::Run;
 use super::cases::TraceWatch;
 use crate::geometry::Vec2;
 use crate::probe::Probe as _;
-use crate::probe::{MotionEnd, Sensors, TraceCommand};
+use crate::probe::{MotionEnd, Sensors};
 
 impl Run<'_> {
     /// Push along the surface from the current posture, heading the way `v` points along it, for
@@ -36,28 +36,14 @@ impl Run<'_> {
             let cmd = segment(t, m, along, 1.0, lean, l, seg);
             let from = watch.last_contact();
             let mut normal = None;
-            let mut end = MotionEnd::Limit;
-            for piece in &cmd.pieces {
-                let out = self.probe.trace(
-                    TraceCommand {
-                        direction: piece.normalize(),
-                        torque_sign: cmd.torque_sign,
-                        max_distance_m: piece.norm().min(max_d - gone).max(1e-4),
-                    },
-                    &mut |s: &Sensors| {
-                        normal = felt_normal(s, radius, along).or(normal);
-                        watch.sample(s)
-                    },
-                );
-                gone += out.travelled.abs().max(1e-4);
-                end = out.end;
-                if end != MotionEnd::Limit || gone >= max_d {
-                    break;
-                }
-            }
+            let flown = cmd.fly(&mut self.probe, max_d - gone, &mut |s: &Sensors| {
+                normal = felt_normal(s, radius, along).or(normal);
+                watch.sample(s)
+            });
+            gone += flown.spent_m;
             felt = normal;
             let gained = (watch.last_contact() - from).norm() >= eps;
-            match end {
+            match flown.end {
                 MotionEnd::Limit => {}
                 MotionEnd::Blocked if gained => {}
                 _ => break,
