@@ -144,10 +144,7 @@ fn a_wall_met_only_at_grazing_angles_is_felt_not_claimed_w3() {
     // Without the rule the wall shares an area with the untouchable pocket beyond its lip and
     // is claimed W3 with it (measured: 23% of the touchable length, coverage 0.79).
     let mut without = Config::default();
-    without
-        .planner
-        .fallbacks
-        .retain(|&f| f != Fallback::FeltGraze);
+    without.planner = without.planner.without_fallback(Fallback::FeltGraze);
     let bare = run(without);
     assert!(
         false_w3_frac(&bare) > 0.05,

@@ -51,7 +51,7 @@ fn wall_hug_traces_a_wall_the_probe_lies_along() {
     assert!(r.metrics.coverage >= 0.99, "{}", r.metrics.coverage);
     assert!(r.found_by.fallbacks[&Fallback::WallHug] > 0);
     let mut off = Config::default();
-    off.planner.fallbacks.retain(|&f| f != Fallback::WallHug);
+    off.planner = off.planner.without_fallback(Fallback::WallHug);
     let without = run(&shaft(), off);
     assert_eq!(without.record.reason, Some(Reason::BudgetAreas));
     assert!(r.areas_registered * 4 < without.record.areas_registered);
@@ -275,9 +275,7 @@ fn a_probe_that_found_both_ends_turns_about_its_tip_before_w3() {
     assert!(o.record.found_by.fallbacks[&Fallback::TipRotation] > 0);
     assert!(o.exploration.as_ref().unwrap().counters.tip_rotations > 0);
     let mut off = Config::default();
-    off.planner
-        .fallbacks
-        .retain(|&f| f != Fallback::TipRotation);
+    off.planner = off.planner.without_fallback(Fallback::TipRotation);
     let without = run(&w, off);
     assert!(
         false_w3_frac(&without) > 0.02,

@@ -31,11 +31,9 @@ pub fn variants(full: &PlannerConfig) -> Vec<Variant> {
         });
     }
     for &f in &full.fallbacks {
-        let mut c = full.clone();
-        c.fallbacks.retain(|&g| g != f);
         out.push(Variant {
             name: format!("-{}", f.name()),
-            config: c,
+            config: full.without_fallback(f),
         });
     }
     if full.area_order == AreaOrder::Widest {

@@ -369,6 +369,14 @@ impl PlannerConfig {
         self.fallbacks.contains(&f)
     }
 
+    /// The same configuration with fallback `f` left out (an ablation variant; a test's run
+    /// "without the rule").
+    pub fn without_fallback(&self, f: Fallback) -> PlannerConfig {
+        let mut c = self.clone();
+        c.fallbacks.retain(|&g| g != f);
+        c
+    }
+
     /// Check the fields; the message names the field and the rule.
     pub fn validate(&self) -> Result<(), String> {
         let field =

@@ -520,8 +520,7 @@ mod tests {
             follow_up(Case::LeftFree, Leg::Tilted, &t, &cfg),
             FollowUp::RegisterRest
         );
-        let mut off = cfg.clone();
-        off.fallbacks.retain(|&f| f != Fallback::TiltedRetry);
+        let off = cfg.without_fallback(Fallback::TiltedRetry);
         assert_eq!(
             follow_up(Case::LeftFree, Leg::First, &t, &off),
             FollowUp::RegisterRest
@@ -665,8 +664,7 @@ mod tests {
             follow_up(Case::JumpOutside, Leg::First, &t, &cfg),
             FollowUp::RegisterRest
         );
-        let mut off = cfg.clone();
-        off.fallbacks.retain(|&f| f != Fallback::WallHug);
+        let off = cfg.without_fallback(Fallback::WallHug);
         let (t, _) = run(watch(), &[at_end]);
         assert_eq!(
             follow_up(Case::JumpOutside, Leg::First, &t, &off),
