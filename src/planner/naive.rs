@@ -144,8 +144,8 @@ impl Lid<'_> {
             -d
         };
         // The side of the surface normal the probe is held on: +1 with its tip leading (the
-        // probe pushed), -1 with its tip trailing (pulled); set by the posture it meets the
-        // surface in, never switched by the law.
+        // probe pushed), -1 with its tip trailing (pulled); the side it leans to when a segment
+        // starts, kept while it stands on the normal (`lean_side`).
         let mut side = 1.0;
         let radius = self.probe.arm().probe_radius_m;
         // The surface's inward normal as last felt (the lid's until the tip says otherwise).
@@ -154,8 +154,9 @@ impl Lid<'_> {
         let mut travelled = 0.0;
         let budget = 3.0 * ((self.b0 - self.a0).norm() + l);
         // Trace in short segments; where the tip leaves the surface, insert again along the
-        // probe and go on. The side ends at its lid end, when a motion is blocked (a jam), when
-        // the tip cannot find the surface again, or when the distance budget is spent.
+        // probe and go on. The side ends at its lid end, when a segment jams before the tip got
+        // `eps` on, when the tip cannot find the surface again, or when the distance budget is
+        // spent.
         for _ in 0..MAX_SEGMENTS {
             if travelled >= budget {
                 break;
