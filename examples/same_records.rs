@@ -5,7 +5,7 @@
 //! cargo run --release --example same_records -- BEFORE.jsonl AFTER.jsonl [--ignore f1,f2]
 //! ```
 //!
-//! Records are paired by line (both files are in index order). `wall_time_s` is always ignored;
+//! Records are paired by line (both files are in index order; headers are skipped). `wall_time_s` is always ignored;
 //! `--ignore` names more fields (fields only one side has are listed, not compared, so a new field
 //! in AFTER does not count as a difference). Exit 0 when every shared field is equal, 1 otherwise.
 
@@ -16,7 +16,7 @@ use std::process::ExitCode;
 fn records(path: &str) -> Vec<Map<String, Value>> {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
     text.lines()
-        .filter(|l| !l.trim().is_empty())
+        .filter(|l| !l.trim().is_empty() && !l.starts_with("{\"pullsense_results\""))
         .enumerate()
         .map(|(i, l)| match serde_json::from_str(l) {
             Ok(Value::Object(m)) => m,

@@ -10,6 +10,7 @@
 #![warn(missing_docs)]
 
 pub mod batch;
+pub mod build_info;
 pub mod config;
 pub mod eval;
 pub mod geometry;

@@ -74,13 +74,14 @@ fn resume_finishes_a_killed_batch_with_every_world_once() {
     let full = dir.join("full.jsonl");
     batch(&full, &[]);
     let all = std::fs::read_to_string(&full).unwrap();
-    let lines: Vec<&str> = all.lines().collect();
-    // What a kill leaves: some finished records, out of order, and a torn last line.
+    let header = all.lines().next().unwrap();
+    let lines = common::record_lines(&full);
+    // What a kill leaves: the header, some finished records out of order, and a torn last line.
     let cut = dir.join("cut.jsonl");
     let torn = &lines[4][..lines[4].len() / 2];
     std::fs::write(
         &cut,
-        format!("{}\n{}\n{}\n{torn}", lines[3], lines[0], lines[5]),
+        format!("{header}\n{}\n{}\n{}\n{torn}", lines[3], lines[0], lines[5]),
     )
     .unwrap();
     let out = batch(&cut, &["--resume"]);
@@ -110,7 +111,7 @@ fn resume_finishes_a_killed_batch_with_every_world_once() {
         .spawn()
         .unwrap();
     let t0 = std::time::Instant::now();
-    while std::fs::read_to_string(&killed).map_or(true, |t| t.lines().count() < 1)
+    while std::fs::read_to_string(&killed).map_or(true, |t| t.lines().count() < 2)
         && t0.elapsed().as_secs() < 60
     {
         std::thread::sleep(std::time::Duration::from_millis(5));

@@ -28,6 +28,9 @@ fn edited(src: &Path, dst: &Path, which: &[u64], edit: impl Fn(&mut serde_json::
         .lines()
         .map(|l| {
             let mut v: serde_json::Value = serde_json::from_str(l).unwrap();
+            if v.get("pullsense_results").is_some() {
+                return format!("{v}\n");
+            }
             if which.contains(&v["index"].as_u64().unwrap()) {
                 edit(&mut v);
             }

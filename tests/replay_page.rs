@@ -158,7 +158,9 @@ fn replay_reproduces_a_physics_record_and_refuses_one_it_does_not() {
         .lines()
         .map(|l| {
             let mut v: serde_json::Value = serde_json::from_str(l).unwrap();
-            v["coverage"] = serde_json::json!(0.5);
+            if v.get("pullsense_results").is_none() {
+                v["coverage"] = serde_json::json!(0.5);
+            }
             format!("{v}\n")
         })
         .collect();

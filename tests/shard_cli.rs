@@ -176,7 +176,7 @@ fn sharded_sweeps_merge_to_the_unsharded_sweep() {
     let all = std::fs::read_to_string(&merged).unwrap();
     std::fs::write(
         &short,
-        all.lines().take(5).collect::<Vec<_>>().join("\n") + "\n",
+        all.lines().take(6).collect::<Vec<_>>().join("\n") + "\n",
     )
     .unwrap();
     let o = sweep(&["--from-runs", s(&short), "--out", s(&dir.join("x.csv"))]);
@@ -199,13 +199,15 @@ fn merge_refuses_anything_but_every_index_of_one_batch_once() {
         &merge(&out, &[&p[0], &p[2]]),
         &["index 1 is missing", "shard 2/3"],
     );
-    let lines: Vec<String> = std::fs::read_to_string(&p[1])
+    let head = std::fs::read_to_string(&p[1])
         .unwrap()
         .lines()
-        .map(String::from)
-        .collect();
+        .next()
+        .unwrap()
+        .to_string();
+    let lines = common::record_lines(&p[1]);
     let short = dir.join("short-2.jsonl");
-    std::fs::write(&short, format!("{}\n", lines[0])).unwrap();
+    std::fs::write(&short, format!("{head}\n{}\n", lines[0])).unwrap();
     refused(
         &merge(&out, &[&p[0], &short, &p[2]]),
         &["short-2.jsonl", "index 4 is missing", "1 of its 2 runs"],
@@ -217,7 +219,7 @@ fn merge_refuses_anything_but_every_index_of_one_batch_once() {
     std::fs::copy(&p[0], &copy).unwrap();
     refused(
         &merge(&out, &[&p[0], &p[1], &p[2], &copy]),
-        &["copy-1.jsonl", "line 1", "index 0", &name(&p[0])],
+        &["copy-1.jsonl", "line 2", "index 0", &name(&p[0])],
     );
     refused(
         &merge(&out, &[&p[0], &p[1], &p[2], &p[0]]),
@@ -226,7 +228,7 @@ fn merge_refuses_anything_but_every_index_of_one_batch_once() {
     let mut other: Value = serde_json::from_str(&lines[1]).unwrap();
     other["coverage"] = Value::from(0.5);
     let conflict = dir.join("conflict.jsonl");
-    std::fs::write(&conflict, format!("{other}\n")).unwrap();
+    std::fs::write(&conflict, format!("{head}\n{other}\n")).unwrap();
     refused(
         &merge(&out, &[&p[0], &p[1], &p[2], &conflict]),
         &["conflict.jsonl", "index 4", "conflicts", "coverage"],
@@ -331,16 +333,18 @@ fn a_shard_resumes_and_refuses_another_shards_file() {
     let dir = common::scratch("resume");
     let full = dir.join("full.jsonl");
     ok(&batch(&full, &["--shard", "1/2"]));
-    let lines: Vec<String> = std::fs::read_to_string(&full)
+    let head = std::fs::read_to_string(&full)
         .unwrap()
         .lines()
-        .map(String::from)
-        .collect();
+        .next()
+        .unwrap()
+        .to_string();
+    let lines = common::record_lines(&full);
     assert_eq!(lines.len(), 4);
-    // What a kill leaves: two records out of order and a torn line.
+    // What a kill leaves: the header, two records out of order and a torn line.
     let cut = dir.join("cut.jsonl");
     let torn = &lines[1][..lines[1].len() / 2];
-    std::fs::write(&cut, format!("{}\n{}\n{torn}", lines[3], lines[0])).unwrap();
+    std::fs::write(&cut, format!("{head}\n{}\n{}\n{torn}", lines[3], lines[0])).unwrap();
     let o = batch(&cut, &["--shard", "1/2", "--resume"]);
     ok(&o);
     assert!(

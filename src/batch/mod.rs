@@ -10,10 +10,12 @@
 mod ablation;
 mod band;
 mod compare;
+mod flat;
 mod jam_map;
 mod job;
 mod merge;
 mod paired;
+mod results;
 mod runner;
 mod shard;
 mod spec;
@@ -28,10 +30,15 @@ pub use band::{BAND_TOLERANCE, Band, recommend_bands};
 pub use compare::{
     CompareConfig, Comparison, Figure, FigureVerdict, Flip, SuccessVerdict, compare,
 };
+pub use flat::{FlatTable, cell_text, flat_table, flatten};
 pub use jam_map::{JAM_MAP_STRATEGIES, JamCell, JamMap, JamPanel, jam_boundary};
 pub use job::{BatchJob, BatchRecord};
 pub use merge::{MergeError, ShardFile, merge_shards};
 pub use paired::{Interval, binomial_half_cdf, mcnemar_exact, paired_bootstrap};
+pub use results::{
+    Provenance, ResultsHeader, ResultsKind, ResultsText, SCHEMA_VERSION, header_line,
+    parse_results, record_line, results_text,
+};
 pub use runner::run_batch;
 pub use shard::{Shard, SlurmArrayEnv};
 pub use spec::{RandomSpec, random_worlds};

@@ -1,25 +1,31 @@
 //! `pullsense ablate`: the planner with each named rule left out in turn, on the same worlds as
 //! the full planner; a table of what each rule carries.
 
-use super::batch_cmd::{Execution, execute, report_failures};
+use super::batch_cmd::{Execution, execute, report_failures, write_summary_json};
 use super::io::write_text;
 use super::overrides::{ResumeArgs, RunsArgs};
 use super::world_spec;
 use anyhow::Context;
 use clap::Args;
-use pullsense::batch::{BatchJob, ablation_rows, variants};
+use pullsense::batch::{BatchJob, ResultsKind, ablation_rows, variants};
 use pullsense::config::Config;
 use pullsense::eval::RunSettings;
 use std::path::PathBuf;
 use std::sync::Arc;
 
 #[derive(Debug, Args)]
+#[command(after_help = "Examples:
+  pullsense ablate --worlds random:300 --backend ideal -o ablation.csv
+  pullsense ablate --worlds random:30 -o ablation-physics.csv --summary-json ablation.json")]
 pub struct AblateArgs {
     #[command(flatten)]
     runs: RunsArgs,
     /// The table as CSV; the runs go to OUT with the extension `.runs.jsonl` (resumable).
-    #[arg(long, value_name = "FILE")]
+    #[arg(short, long, value_name = "FILE")]
     out: PathBuf,
+    /// Also write the table as JSON.
+    #[arg(long, value_name = "FILE")]
+    summary_json: Option<PathBuf>,
     #[command(flatten)]
     resume: ResumeArgs,
 }
@@ -57,11 +63,15 @@ pub fn run(args: AblateArgs, config: &Config) -> anyhow::Result<i32> {
         runs_path.display()
     );
     let t0 = std::time::Instant::now();
+    let labels: Vec<String> = variants.iter().map(|v| v.name.clone()).collect();
     let records = execute(Execution {
         jobs: &jobs,
         threads: args.runs.threads,
         out: &runs_path,
         existing: args.resume.existing(),
+        kind: ResultsKind::Ablate,
+        labels: &labels,
+        world_specs: &args.runs.worlds,
     })?;
     let rows = ablation_rows(&variants, n, &records, &config.success);
     let mut w = csv::Writer::from_writer(Vec::new());
@@ -118,6 +128,9 @@ pub fn run(args: AblateArgs, config: &Config) -> anyhow::Result<i32> {
         );
     }
     println!("  wrote {}", args.out.display());
+    if let Some(path) = &args.summary_json {
+        write_summary_json(path, &rows, &config.success, &records)?;
+    }
     println!("  {:.1} s wall", t0.elapsed().as_secs_f64());
     Ok(if report_failures(&records) { 1 } else { 0 })
 }

@@ -1,12 +1,16 @@
 //! `pullsense batch`: many worlds in parallel, one JSON line per finished run, then a summary.
 
+use super::io::write_text;
 use super::overrides::{ResumeArgs, RunsArgs};
+use super::progress::{Progress, note};
 use super::results_file::{Existing, ResultsFile};
 use super::shard_flag::ShardFlag;
 use super::world_spec;
 use clap::Args;
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use pullsense::batch::{BatchJob, BatchRecord, BatchTag, Shard, Summary, run_batch};
+use pullsense::batch::{
+    BatchJob, BatchRecord, BatchTag, Provenance, ResultsHeader, ResultsKind, Shard, Summary,
+    run_batch,
+};
 use pullsense::config::Config;
 use pullsense::eval::{RunSettings, RunStatus};
 use std::borrow::Cow;
@@ -14,12 +18,21 @@ use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 
 #[derive(Debug, Args)]
+#[command(after_help = "Examples:
+  pullsense batch --worlds random:20 -o runs.jsonl
+  pullsense batch --worlds random:200:shelves@5000 --backend ideal -o shelves.jsonl --summary-json shelves.json
+  pullsense batch --worlds worlds/ 'more/*.toml' -o mine.jsonl --resume     # finish a killed batch
+  pullsense batch --worlds random:400 --shard 2/4 -o shard2.jsonl           # one machine's quarter")]
 pub struct BatchArgs {
     #[command(flatten)]
     runs: RunsArgs,
-    /// Results file: one run record per line (JSON), flushed as each run finishes.
-    #[arg(long, value_name = "FILE")]
+    /// Results file: a header line, then one run record per line (JSON), flushed as each run
+    /// finishes.
+    #[arg(short, long, value_name = "FILE")]
     out: PathBuf,
+    /// Also write the summary as JSON (the figures of the printed table, with the criteria).
+    #[arg(long, value_name = "FILE")]
+    summary_json: Option<PathBuf>,
     #[command(flatten)]
     resume: ResumeArgs,
     #[command(flatten)]
@@ -36,6 +49,12 @@ pub struct Execution<'a> {
     pub out: &'a std::path::Path,
     /// What to do with an existing results file.
     pub existing: Existing,
+    /// What is running, for the file's header.
+    pub kind: ResultsKind,
+    /// A name per settings (the ablation's variants), for the header.
+    pub labels: &'a [String],
+    /// The world specs as given, for the header.
+    pub world_specs: &'a [String],
 }
 
 /// An [`Execution`] of one shard of its jobs (an `Execution` itself is the whole batch, `1/1`).
@@ -68,23 +87,29 @@ pub fn execute<'a>(run: impl Into<ShardExecution<'a>>) -> anyhow::Result<Vec<Bat
     } else {
         Cow::Owned(shard.select(exec.jobs))
     };
-    let file = ResultsFile::open(exec.out, &jobs, &tag, exec.existing)?;
+    let header = ResultsHeader::of(
+        exec.kind,
+        exec.jobs,
+        exec.labels,
+        shard,
+        &Provenance::of_this_process(exec.world_specs, exec.threads),
+    );
+    let file = ResultsFile::open(exec.out, &jobs, &tag, &header, exec.existing)?;
     let todo = jobs.len() - file.done.len();
     if !file.done.is_empty() {
-        eprintln!(
+        note(&format!(
             "resuming {}: {} of {} runs already done",
             exec.out.display(),
             file.done.len(),
             jobs.len()
-        );
+        ));
     }
-    let bar = ProgressBar::with_draw_target(Some(todo as u64), ProgressDrawTarget::stderr());
-    bar.set_style(
-        ProgressStyle::with_template(
-            "{bar:24} {pos}/{len} runs  {per_sec}  elapsed {elapsed}  ETA {eta}  {wide_msg}",
-        )
-        .expect("valid template"),
-    );
+    let label = if shard == Shard::WHOLE {
+        "runs".to_string()
+    } else {
+        format!("runs of shard {shard}")
+    };
+    let progress = Progress::new(todo as u64, &label);
     let fresh: Mutex<Vec<BatchRecord>> = Mutex::new(Vec::with_capacity(todo));
     let failure: Mutex<Option<anyhow::Error>> = Mutex::new(None);
     let done = &file.done;
@@ -97,12 +122,11 @@ pub fn execute<'a>(run: impl Into<ShardExecution<'a>>) -> anyhow::Result<Vec<Bat
             if let Err(e) = file.append(&rec) {
                 failure.lock().unwrap().get_or_insert(e);
             }
-            bar.set_message(format!("last: {} {}", rec.run.world, rec.run.status));
-            bar.inc(1);
+            progress.inc(&format!("{} {}", rec.run.world, rec.run.status));
             fresh.lock().unwrap().push(rec);
         },
     )?;
-    bar.finish_and_clear();
+    progress.finish();
     if let Some(e) = failure.into_inner().unwrap() {
         return Err(e);
     }
@@ -157,6 +181,9 @@ pub fn run(args: BatchArgs, config: &Config) -> anyhow::Result<i32> {
             threads: args.runs.threads,
             out: &args.out,
             existing,
+            kind: ResultsKind::Batch,
+            labels: &[],
+            world_specs: &args.runs.worlds,
         }
         .shard(shard),
     )?;
@@ -196,5 +223,32 @@ pub fn run(args: BatchArgs, config: &Config) -> anyhow::Result<i32> {
             args.runs.threads
         }
     );
+    if let Some(path) = &args.summary_json {
+        write_summary_json(path, &summary, &config.success, &records)?;
+    }
     Ok(if report_failures(&records) { 1 } else { 0 })
+}
+
+/// `--summary-json`: the summary, the criteria it was judged by, and the file's identity.
+pub fn write_summary_json(
+    path: &std::path::Path,
+    summary: &impl serde::Serialize,
+    criteria: &pullsense::config::SuccessCriteria,
+    records: &[BatchRecord],
+) -> anyhow::Result<()> {
+    let mut value = serde_json::json!({
+        "pullsense_version": pullsense::build_info::VERSION,
+        "git_commit": pullsense::build_info::GIT_COMMIT,
+        "command": std::env::args().collect::<Vec<_>>(),
+        "runs": records.len(),
+        "success_criteria": criteria,
+        "summary": summary,
+    });
+    pullsense::eval::round_json_floats(&mut value);
+    write_text(
+        path,
+        &format!("{}\n", serde_json::to_string_pretty(&value)?),
+    )?;
+    println!("  wrote {}", path.display());
+    Ok(())
 }

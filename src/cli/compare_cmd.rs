@@ -1,13 +1,18 @@
 //! `pullsense compare`: the regression verdict between two batches over the same worlds.
 
 use super::io::{bad, write_text};
-use super::results_read::read_results;
+use super::results_read::{Results, read_results};
 use clap::Args;
 use pullsense::batch::{BatchRecord, CompareConfig, Comparison, Figure, compare, reasons_line};
 use pullsense::config::Config;
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, Args)]
+#[command(after_help = "Examples:
+  pullsense compare base.jsonl new.jsonl
+  pullsense compare base.jsonl new.jsonl --fail-on coverage,sim-time --json verdict.json
+
+Exit code 1 when NEW is significantly worse on success (or on a --fail-on figure).")]
 pub struct CompareArgs {
     /// The baseline results file (JSON lines).
     base: PathBuf,
@@ -44,6 +49,13 @@ fn settings(path: &Path, recs: &[BatchRecord]) -> String {
         r.tau0,
         r.seed
     )
+}
+
+/// `, pullsense 0.1.0 (3f2a9c1d0e4b)` from a file's header (nothing for a schema 1 file).
+fn built_by(file: &Results) -> String {
+    file.header.as_ref().map_or(String::new(), |h| {
+        format!(", pullsense {} ({})", h.pullsense_version, h.short_commit())
+    })
 }
 
 fn print(c: &Comparison, args: &CompareArgs) {
@@ -130,23 +142,32 @@ pub fn run(args: CompareArgs, config: &Config) -> anyhow::Result<i32> {
         .map(|s| s.trim().parse::<Figure>())
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| bad(format!("--fail-on: {e}")))?;
-    let base = read_results(&args.base)?;
-    let new = read_results(&args.new)?;
+    let base_file = read_results(&args.base)?;
+    let new_file = read_results(&args.new)?;
+    let (base, new) = (&base_file.records, &new_file.records);
     let cfg = CompareConfig {
         alpha: args.alpha,
         fail_on,
         resamples: args.resamples.max(1),
         seed: args.seed,
     };
-    let c = compare(&base, &new, &config.success, &cfg).map_err(|e| {
+    let c = compare(base, new, &config.success, &cfg).map_err(|e| {
         bad(format!(
             "{} vs {}: {e}",
             args.base.display(),
             args.new.display()
         ))
     })?;
-    println!("compare: base {}", settings(&args.base, &base));
-    println!("         new  {}", settings(&args.new, &new));
+    println!(
+        "compare: base {}{}",
+        settings(&args.base, base),
+        built_by(&base_file)
+    );
+    println!(
+        "         new  {}{}",
+        settings(&args.new, new),
+        built_by(&new_file)
+    );
     print(&c, &args);
     if c.failed() {
         println!(

@@ -3,17 +3,20 @@
 
 use super::batch_cmd::report_failures;
 use super::io::{bad, write_text};
-use super::results_file::read_records;
+use super::results_read::read_records;
 use anyhow::Context;
 use clap::Args;
-use pullsense::batch::{ShardFile, Summary, merge_shards};
+use pullsense::batch::{ResultsHeader, Shard, ShardFile, Summary, merge_shards, results_text};
 use pullsense::config::Config;
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
+#[command(after_help = "Examples:
+  pullsense merge -o runs.jsonl shard1.jsonl shard2.jsonl shard3.jsonl shard4.jsonl
+  pullsense merge -o sweep.runs.jsonl sweep-shard*.jsonl --overwrite")]
 pub struct MergeArgs {
     /// The merged results file, written in index order.
-    #[arg(long, value_name = "FILE")]
+    #[arg(short, long, value_name = "FILE")]
     out: PathBuf,
     /// Replace `--out` when it already holds something.
     #[arg(long)]
@@ -43,6 +46,7 @@ pub fn run(args: MergeArgs, config: &Config) -> anyhow::Result<i32> {
         )));
     }
     let mut read = Vec::with_capacity(args.shards.len());
+    let mut headers: Vec<(String, Option<ResultsHeader>)> = Vec::with_capacity(args.shards.len());
     let mut seen = Vec::with_capacity(args.shards.len());
     for path in &args.shards {
         if !path.is_file() {
@@ -56,18 +60,17 @@ pub fn run(args: MergeArgs, config: &Config) -> anyhow::Result<i32> {
             )));
         }
         seen.push(real);
-        read.push((path.display().to_string(), read_records(path)?.records));
+        let file = read_records(path)?;
+        headers.push((path.display().to_string(), file.header));
+        read.push((path.display().to_string(), file.records));
     }
     let files: Vec<ShardFile<'_>> = read
         .iter()
         .map(|(name, records)| ShardFile { name, records })
         .collect();
     let merged = merge_shards(&files).map_err(|e| bad(e.to_string()))?;
-    let mut text = String::new();
-    for r in &merged {
-        text.push_str(&serde_json::to_string(r)?);
-        text.push('\n');
-    }
+    let header = merged_header(&headers, args.shards.len())?;
+    let text = results_text(header.as_ref(), &merged);
     let tmp = args.out.with_extension("jsonl.tmp");
     write_text(&tmp, &text)?;
     std::fs::rename(&tmp, &args.out)
@@ -89,4 +92,44 @@ pub fn run(args: MergeArgs, config: &Config) -> anyhow::Result<i32> {
     print!("{}", Summary::of(&runs, &config.success));
     report_failures(&merged);
     Ok(0)
+}
+
+/// The merged file's header: every shard's header must be from one build and one batch (or
+/// every shard from before headers); the merge is the whole batch, `1/1`.
+fn merged_header(
+    headers: &[(String, Option<ResultsHeader>)],
+    files: usize,
+) -> anyhow::Result<Option<ResultsHeader>> {
+    let Some((first_name, first)) = headers.first() else {
+        return Ok(None);
+    };
+    for (name, h) in &headers[1..] {
+        match (first, h) {
+            (None, None) => {}
+            (Some(a), Some(b)) => {
+                // Which batch a record belongs to is the records' tags' to say (merge_shards);
+                // the headers must agree on the build.
+                if let Some(why) = b.build_differs(a) {
+                    return Err(bad(format!(
+                        "{name}: line 1: {why} (as {first_name} is); merge shards made by one build"
+                    )));
+                }
+            }
+            _ => {
+                let (old, _) = if first.is_none() {
+                    (first_name, name)
+                } else {
+                    (name, first_name)
+                };
+                return Err(bad(format!(
+                    "{old}: has no header (results schema 1) while other shards have one; merge shards written by one build"
+                )));
+            }
+        }
+    }
+    Ok(first.clone().map(|mut h| {
+        h.shard = Shard::WHOLE;
+        h.merged_shards = Some(files as u64);
+        h
+    }))
 }

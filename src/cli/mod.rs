@@ -6,9 +6,11 @@
 mod ablate_cmd;
 mod batch_cmd;
 mod compare_cmd;
+mod export_cmd;
 mod io;
 mod merge_cmd;
 mod overrides;
+mod progress;
 mod replay_cmd;
 mod results_file;
 mod results_read;
@@ -21,18 +23,35 @@ mod sweep_report;
 mod world_cmd;
 mod world_spec;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 use std::path::PathBuf;
 
 pub use io::BadInput;
 
 /// pullsense: the Kaneko–Tsuji pulling-motion tactile-sensing planner under rapier2d physics.
 #[derive(Debug, Parser)]
-#[command(name = "pullsense", version, about, long_about = None)]
+#[command(
+    name = "pullsense",
+    version = version(),
+    about,
+    long_about = None,
+    after_help = "Examples:
+  pullsense world check worlds/*.toml
+  pullsense run worlds/v-groove.toml --svg run.svg --html run.html
+  pullsense batch --worlds random:20 -o runs.jsonl
+  pullsense replay runs.jsonl --index 3 --html run3.html
+
+Exit codes: 0 done, 1 a command failed (a run errored, a comparison found NEW worse),
+2 bad input (the one-line error names the file, the field and the rule).
+The manual: docs/guide.md."
+)]
 pub struct Cli {
     /// Configuration file (TOML); any field left out keeps its embedded default.
     #[arg(long, global = true, value_name = "FILE")]
     config: Option<PathBuf>,
+    /// No progress and no notes on stderr (results and errors still print).
+    #[arg(short, long, global = true)]
+    quiet: bool,
     #[command(subcommand)]
     command: Command,
 }
@@ -57,11 +76,41 @@ enum Command {
     Merge(merge_cmd::MergeArgs),
     /// Judge a change: pair two batches' runs by world and test whether NEW is worse.
     Compare(compare_cmd::CompareArgs),
+    /// Write a results file as CSV, one flat row per run.
+    Export(export_cmd::ExportArgs),
     /// Look at the physics rig on a world.
     #[command(subcommand)]
     Rig(rig_cmd::RigCommand),
     /// Print the embedded default configuration.
+    #[command(after_help = "Examples:
+  pullsense config > my.toml          # edit, keep only what you change
+  pullsense --config my.toml batch --worlds random:20 -o runs.jsonl")]
     Config,
+    /// Print a shell completion script.
+    #[command(after_help = "Examples:
+  pullsense completions bash > ~/.local/share/bash-completion/completions/pullsense
+  pullsense completions zsh > ~/.zfunc/_pullsense
+  pullsense completions fish > ~/.config/fish/completions/pullsense.fish")]
+    Completions {
+        /// The shell: bash, zsh, fish, elvish or powershell.
+        shell: clap_complete::Shell,
+    },
+    /// Write the manual pages (roff): pullsense(1) and one per subcommand.
+    #[command(after_help = "Examples:
+  pullsense man --dir ~/.local/share/man/man1 && man pullsense
+  pullsense man | man -l -             # just pullsense(1), to standard output")]
+    Man {
+        /// Write pullsense.1 and pullsense-SUBCOMMAND.1 here (default: pullsense.1 to standard
+        /// output).
+        #[arg(long, value_name = "DIR")]
+        dir: Option<PathBuf>,
+    },
+}
+
+/// `0.1.0 (3f2a9c1d0e4b)`.
+fn version() -> &'static str {
+    static V: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    V.get_or_init(pullsense::build_info::describe)
 }
 
 /// Run the command line; returns the process exit code.
@@ -91,7 +140,9 @@ fn one_line(e: &anyhow::Error) -> String {
 }
 
 fn run(cli: Cli) -> anyhow::Result<i32> {
+    progress::set_quiet(cli.quiet);
     let config = io::load_config(cli.config.as_deref())?;
+    let config_given = cli.config.is_some();
     match cli.command {
         Command::World(cmd) => world_cmd::run(cmd, &config),
         Command::Rig(cmd) => rig_cmd::run(cmd, &config),
@@ -100,11 +151,44 @@ fn run(cli: Cli) -> anyhow::Result<i32> {
         Command::Sweep(args) => sweep_cmd::run(*args, &config),
         Command::Ablate(args) => ablate_cmd::run(args, &config),
         Command::Merge(args) => merge_cmd::run(args, &config),
-        Command::Replay(args) => replay_cmd::run(args, &config),
+        Command::Replay(args) => replay_cmd::run(args, &config, config_given),
         Command::Compare(args) => compare_cmd::run(args, &config),
+        Command::Export(args) => export_cmd::run(args),
         Command::Config => {
             print!("{}", pullsense::config::DEFAULT_CONFIG_TOML);
             Ok(0)
         }
+        Command::Completions { shell } => {
+            clap_complete::generate(
+                shell,
+                &mut Cli::command(),
+                "pullsense",
+                &mut std::io::stdout(),
+            );
+            Ok(0)
+        }
+        Command::Man { dir } => man(dir.as_deref()),
     }
+}
+
+/// `pullsense man`: pullsense(1) to standard output, or every page into `dir`.
+fn man(dir: Option<&std::path::Path>) -> anyhow::Result<i32> {
+    use anyhow::Context;
+    let cmd = Cli::command();
+    let Some(dir) = dir else {
+        clap_mangen::Man::new(cmd).render(&mut std::io::stdout())?;
+        return Ok(0);
+    };
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    clap_mangen::generate_to(cmd, dir)
+        .with_context(|| format!("writing into {}", dir.display()))?;
+    let pages = std::fs::read_dir(dir)
+        .map(|d| {
+            d.filter_map(Result::ok)
+                .filter(|e| e.path().extension().is_some_and(|x| x == "1"))
+                .count()
+        })
+        .unwrap_or(0);
+    eprintln!("man: {pages} pages in {}", dir.display());
+    Ok(0)
 }

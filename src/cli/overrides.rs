@@ -19,7 +19,7 @@ pub struct RunsArgs {
     #[command(flatten)]
     pub friction: FrictionArgs,
     /// Worker threads (each run is single-threaded); default: all cores.
-    #[arg(long, default_value_t = 0)]
+    #[arg(short = 'j', long, default_value_t = 0)]
     pub threads: usize,
     /// Seed of the sensor noise (the same for every run).
     #[arg(long, default_value_t = 0)]

@@ -3,6 +3,7 @@
 
 use super::io::bad;
 use super::overrides::set;
+use super::progress;
 use super::results_read::read_results;
 use super::run_cmd::{report, write_page};
 use super::world_spec;
@@ -14,6 +15,9 @@ use pullsense::world::{Family, World, generate};
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
+#[command(after_help = "Examples:
+  pullsense replay runs.jsonl --index 7 --html run7.html
+  pullsense replay runs.jsonl --index 0 --html r.html --worlds ../my-worlds/   # worlds moved since")]
 pub struct ReplayArgs {
     /// Results file of a batch (JSON lines).
     results: PathBuf,
@@ -23,8 +27,9 @@ pub struct ReplayArgs {
     /// Write the replay page here.
     #[arg(long, value_name = "FILE")]
     html: PathBuf,
-    /// Where a hand-made world is looked up by name: files, globs or directories (default
-    /// `worlds/`). Random worlds are regenerated from the seed in their name.
+    /// Where a world is looked up by name: files, globs or directories (default: the world
+    /// specs stored in the file's header, else `worlds/`). Random worlds are regenerated from
+    /// the seed in their name.
     #[arg(long, num_args = 1.., value_name = "SPEC")]
     worlds: Vec<String>,
 }
@@ -42,10 +47,16 @@ fn find_world(name: &str, specs: &[String]) -> anyhow::Result<World> {
     if let Some(w) = random_world(name) {
         return Ok(w);
     }
-    let specs = if specs.is_empty() {
+    // Random worlds come back from their names; only the files are searched.
+    let files: Vec<String> = specs
+        .iter()
+        .filter(|s| !s.starts_with("random:"))
+        .cloned()
+        .collect();
+    let specs = if files.is_empty() {
         vec!["worlds".to_string()]
     } else {
-        specs.to_vec()
+        files
     };
     let found = world_spec::expand(&specs)
         .ok()
@@ -74,9 +85,10 @@ pub fn differences(a: &RunRecord, b: &RunRecord) -> Vec<String> {
         .collect()
 }
 
-pub fn run(args: ReplayArgs, config: &Config) -> anyhow::Result<i32> {
-    let records = read_results(&args.results)?;
+pub fn run(args: ReplayArgs, config: &Config, config_given: bool) -> anyhow::Result<i32> {
+    let file = read_results(&args.results)?;
     let shown = args.results.display();
+    let records = &file.records;
     let Some(rec) = records.iter().find(|r| r.index == args.index) else {
         return Err(bad(format!(
             "{shown}: no record with index {} (it holds indices {}..={})",
@@ -86,15 +98,52 @@ pub fn run(args: ReplayArgs, config: &Config) -> anyhow::Result<i32> {
         )));
     };
     let r = &rec.run;
-    let world = find_world(&r.world, &args.worlds)?;
-    let mut config = config.clone();
-    set(&mut config, Some(r.mu_s), Some(r.mu_k), Some(r.tau0));
-    let settings = RunSettings {
-        backend: r.backend,
-        strategy: r.strategy,
-        config,
-        seed: r.seed,
+    // The header stores every run's settings and where its worlds came from; a file from
+    // before headers (schema 1) has only the record's friction and torque, over --config.
+    let (settings, specs) = match &file.header {
+        Some(h) => {
+            let Some(stored) = h.settings_of(args.index) else {
+                return Err(bad(format!(
+                    "{shown}: line 1: the header holds {} settings of {} worlds each, none for index {} [rule: header-settings]",
+                    h.settings.len(),
+                    h.worlds,
+                    args.index
+                )));
+            };
+            if config_given {
+                progress::note(&format!(
+                    "note: --config is not used: {shown} stores the configuration its runs used"
+                ));
+            }
+            let specs = if args.worlds.is_empty() {
+                h.world_specs.clone()
+            } else {
+                args.worlds.clone()
+            };
+            println!(
+                "{shown}: written by pullsense {} ({}) as `{}`",
+                h.pullsense_version,
+                h.short_commit(),
+                h.command.join(" ")
+            );
+            (stored.clone(), specs)
+        }
+        None => {
+            let mut config = config.clone();
+            set(&mut config, Some(r.mu_s), Some(r.mu_k), Some(r.tau0));
+            println!(
+                "{shown}: no header (results schema 1): replaying under the configuration given (--config or the default) with the record's friction and torque"
+            );
+            let settings = RunSettings {
+                backend: r.backend,
+                strategy: r.strategy,
+                config,
+                seed: r.seed,
+            };
+            (settings, args.worlds.clone())
+        }
     };
+    let world = find_world(&r.world, &specs)?;
     println!(
         "replaying {shown} index {}: {} [{} {}] seed {}, mu_s {} mu_k {} tau0 {}",
         args.index, r.world, r.backend, r.strategy, r.seed, r.mu_s, r.mu_k, r.tau0
@@ -104,9 +153,14 @@ pub fn run(args: ReplayArgs, config: &Config) -> anyhow::Result<i32> {
     let diff = differences(r, &out.record);
     if !diff.is_empty() {
         anyhow::bail!(
-            "the rerun of {shown} index {} does not reproduce its record ({}); was the batch run with another --config or another build?",
+            "the rerun of {shown} index {} does not reproduce its record ({}); was it made by another build{}?",
             args.index,
-            diff.join("; ")
+            diff.join("; "),
+            if file.header.is_some() {
+                ""
+            } else {
+                " or with another --config"
+            }
         );
     }
     println!("  the rerun reproduces the record (wall time aside)");

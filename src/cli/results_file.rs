@@ -1,9 +1,14 @@
-//! The JSON-lines results file of a batch: one record per line, appended and flushed as each run
-//! finishes, read back to resume, and rewritten in index order when the batch ends.
+//! The JSON-lines results file of a batch: its header first, then one record per line, appended
+//! and flushed as each run finishes, read back to resume, and rewritten in index order when the
+//! batch ends.
 
 use super::io::bad;
+use super::results_read::read_records;
 use anyhow::Context;
-use pullsense::batch::{BatchJob, BatchRecord, BatchTag, Shard};
+use pullsense::batch::{
+    BatchJob, BatchRecord, BatchTag, ResultsHeader, Shard, header_line, record_line, results_text,
+};
+use pullsense::eval::round_to_record;
 use std::collections::BTreeMap;
 use std::fs::{File, OpenOptions};
 use std::io::Write;
@@ -14,6 +19,7 @@ use std::sync::Mutex;
 pub struct ResultsFile {
     path: PathBuf,
     file: Mutex<File>,
+    header: ResultsHeader,
     /// Records already in the file (resumed), by index.
     pub done: BTreeMap<u64, BatchRecord>,
 }
@@ -38,54 +44,6 @@ impl Existing {
             _ => Existing::Refuse,
         }
     }
-}
-
-/// The records of a results file with their line numbers (from 1), and how many bytes of it they
-/// fill: a torn last line (a kill mid-write) is dropped; any other line that is not a record is
-/// bad input. A missing file has no records.
-pub struct ReadRecords {
-    /// The records, in file order.
-    pub records: Vec<(usize, BatchRecord)>,
-    /// The length of the file without a torn last line.
-    pub keep_bytes: usize,
-}
-
-/// Read the records of `path` (see [`ReadRecords`]).
-pub fn read_records(path: &Path) -> anyhow::Result<ReadRecords> {
-    let shown = path.display().to_string();
-    let text = match std::fs::read(path) {
-        Ok(bytes) => {
-            String::from_utf8(bytes).map_err(|_| bad(format!("{shown}: not UTF-8 text")))?
-        }
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => String::new(),
-        Err(e) => return Err(bad(format!("{shown}: cannot read: {e}"))),
-    };
-    let mut out = ReadRecords {
-        records: Vec::new(),
-        keep_bytes: 0,
-    };
-    let mut offset = 0usize;
-    let lines: Vec<&str> = text.split_inclusive('\n').collect();
-    for (i, line) in lines.iter().enumerate() {
-        let last = i + 1 == lines.len();
-        let body = line.trim();
-        if !body.is_empty() {
-            match serde_json::from_str::<BatchRecord>(body) {
-                Ok(rec) => out.records.push((i + 1, rec)),
-                // A kill mid-write leaves a torn last line: drop it.
-                Err(_) if last && !line.ends_with('\n') => break,
-                Err(e) => {
-                    return Err(bad(format!(
-                        "{shown}: line {}: not a run record: {e}",
-                        i + 1
-                    )));
-                }
-            }
-        }
-        offset += line.len();
-        out.keep_bytes = offset;
-    }
-    Ok(out)
 }
 
 /// The records of `path`, which must hold every one of `jobs` (`--from-runs`): each checked as on
@@ -117,13 +75,15 @@ pub fn read_complete(
 }
 
 impl ResultsFile {
-    /// Open `path` for `jobs` (in index order) of the batch `tag` names. On resume, every record
-    /// must belong to this batch and shard (same index, world, backend, strategy, friction,
-    /// torque, and batch identity); a torn last line from a kill is dropped.
+    /// Open `path` for `jobs` (in index order) of the batch `tag` names, under `header`. On
+    /// resume, the file's header must be this build's and this batch's, and every record must
+    /// belong to this batch and shard (same index, world, backend, strategy, friction, torque,
+    /// and batch identity); a torn last line from a kill is dropped.
     pub fn open(
         path: &Path,
         jobs: &[BatchJob],
         tag: &BatchTag,
+        header: &ResultsHeader,
         existing: Existing,
     ) -> anyhow::Result<Self> {
         let shown = path.display().to_string();
@@ -145,6 +105,30 @@ impl ResultsFile {
             Existing::Overwrite => {}
             Existing::Resume => {
                 let read = read_records(path)?;
+                if !read.records.is_empty() || read.header.is_some() {
+                    match &read.header {
+                        None => {
+                            return Err(bad(format!(
+                                "{shown}: written by an older pullsense (results schema 1, no header); finish it with that version or pass --overwrite"
+                            )));
+                        }
+                        Some(theirs) => {
+                            if let Some(why) = theirs.build_differs(header) {
+                                return Err(bad(format!(
+                                    "{shown}: line 1: {why}; finish it with the build that started it, or pass --overwrite"
+                                )));
+                            }
+                            if theirs.shard != header.shard {
+                                return Err(bad(format!(
+                                    "{shown}: line 1: the file holds shard {} of a batch split into {} shards, this is shard {}; resume with the same --shard",
+                                    theirs.shard,
+                                    theirs.shard.n(),
+                                    header.shard
+                                )));
+                            }
+                        }
+                    }
+                }
                 for (line, rec) in read.records {
                     check_belongs(&shown, line, &rec, jobs, tag)?;
                     done.entry(rec.index).or_insert(rec);
@@ -167,30 +151,32 @@ impl ResultsFile {
         let mut file = file;
         use std::io::Seek;
         file.seek(std::io::SeekFrom::End(0))?;
+        if keep_bytes == 0 {
+            file.write_all(header_line(header).as_bytes())
+                .and_then(|_| file.flush())
+                .with_context(|| format!("writing {shown}"))?;
+        }
         Ok(ResultsFile {
             path: path.to_path_buf(),
             file: Mutex::new(file),
+            header: header.clone(),
             done,
         })
     }
 
     /// Append one record as a line and flush it to the file.
     pub fn append(&self, rec: &BatchRecord) -> anyhow::Result<()> {
-        let mut line = serde_json::to_string(rec)?;
-        line.push('\n');
+        let line = record_line(rec);
         let mut f = self.file.lock().unwrap_or_else(|p| p.into_inner());
         f.write_all(line.as_bytes())
             .and_then(|_| f.flush())
             .with_context(|| format!("writing {}", self.path.display()))
     }
 
-    /// Rewrite the file with `records` in index order (through a temporary file and a rename).
+    /// Rewrite the file with its header and `records` in index order (through a temporary file
+    /// and a rename).
     pub fn finish(self, records: &[BatchRecord]) -> anyhow::Result<()> {
-        let mut text = String::new();
-        for r in records {
-            text.push_str(&serde_json::to_string(r)?);
-            text.push('\n');
-        }
+        let text = results_text(Some(&self.header), records);
         let tmp = self.path.with_extension("jsonl.tmp");
         std::fs::write(&tmp, text).with_context(|| format!("writing {}", tmp.display()))?;
         std::fs::rename(&tmp, &self.path)
@@ -240,9 +226,9 @@ fn check_belongs(
         && r.backend == job.settings.backend
         && r.strategy == job.settings.strategy
         && r.seed == job.settings.seed
-        && r.mu_s == cfg.mu_s
-        && r.mu_k == cfg.mu_k
-        && r.tau0 == cfg.tau0_nm;
+        && r.mu_s == round_to_record(cfg.mu_s)
+        && r.mu_k == round_to_record(cfg.mu_k)
+        && r.tau0 == round_to_record(cfg.tau0_nm);
     if !same {
         return Err(bad(format!(
             "{file}: line {line}: record index {} is `{}` [{} {} seed {} mu_s {} mu_k {} tau0 {}], but this batch's index {} is `{}` [{} {} seed {} mu_s {} mu_k {} tau0 {}]; resume with the same --worlds and settings",

@@ -1,25 +1,59 @@
-//! Reading a finished results file (JSON lines of batch records) for `replay` and `compare`.
+//! Reading results files (JSON lines, optionally gzip-compressed `.gz`): the header and the
+//! records, for resume, merge, replay, compare, export and the results document.
 
 use super::io::bad;
-use pullsense::batch::BatchRecord;
+use pullsense::batch::{BatchRecord, ResultsHeader, ResultsText, parse_results};
+use std::io::Read;
 use std::path::Path;
 
-/// Every record of `path`, in file order; a line that is not a record is bad input.
-pub fn read_results(path: &Path) -> anyhow::Result<Vec<BatchRecord>> {
+/// The text of `path`, gunzipped when its name ends in `.gz`; `None` when there is no file.
+pub fn read_text(path: &Path) -> anyhow::Result<Option<String>> {
     let shown = path.display();
-    let bytes = std::fs::read(path).map_err(|e| bad(format!("{shown}: cannot read: {e}")))?;
-    let text = String::from_utf8(bytes).map_err(|_| bad(format!("{shown}: not UTF-8 text")))?;
-    let mut out = Vec::new();
-    for (i, line) in text.lines().enumerate() {
-        if line.trim().is_empty() {
-            continue;
-        }
-        let rec: BatchRecord = serde_json::from_str(line)
-            .map_err(|e| bad(format!("{shown}: line {}: not a run record: {e}", i + 1)))?;
-        out.push(rec);
+    let bytes = match std::fs::read(path) {
+        Ok(b) => b,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(bad(format!("{shown}: cannot read: {e}"))),
+    };
+    let bytes = if path.extension().is_some_and(|x| x == "gz") {
+        let mut out = Vec::new();
+        flate2::read::GzDecoder::new(&bytes[..])
+            .read_to_end(&mut out)
+            .map_err(|e| bad(format!("{shown}: not gzip data: {e}")))?;
+        out
+    } else {
+        bytes
+    };
+    String::from_utf8(bytes)
+        .map(Some)
+        .map_err(|_| bad(format!("{shown}: not UTF-8 text")))
+}
+
+/// The header and records of `path` (see [`parse_results`]); a missing file holds nothing.
+pub fn read_records(path: &Path) -> anyhow::Result<ResultsText> {
+    let text = read_text(path)?.unwrap_or_default();
+    parse_results(&text, &path.display().to_string()).map_err(bad)
+}
+
+/// A finished results file: it must exist and hold at least one record.
+pub struct Results {
+    /// The header (absent in schema 1 files).
+    pub header: Option<ResultsHeader>,
+    /// The records, in file order.
+    pub records: Vec<BatchRecord>,
+}
+
+/// Every record of `path`, in file order, with its header.
+pub fn read_results(path: &Path) -> anyhow::Result<Results> {
+    let shown = path.display();
+    if !path.exists() {
+        return Err(bad(format!("{shown}: no such file")));
     }
-    if out.is_empty() {
+    let read = read_records(path)?;
+    if read.records.is_empty() {
         return Err(bad(format!("{shown}: holds no run record")));
     }
-    Ok(out)
+    Ok(Results {
+        header: read.header,
+        records: read.records.into_iter().map(|(_, r)| r).collect(),
+    })
 }

@@ -12,6 +12,9 @@ use std::time::Instant;
 #[derive(Debug, Subcommand)]
 pub enum RigCommand {
     /// Insert, swing, bisect once, trace by pulling and retract on a world; print each outcome.
+    #[command(after_help = "Examples:
+  pullsense rig demo worlds/fig17-pit.toml --svg demo.svg
+  pullsense --config stiff.toml rig demo worlds/round-bowl.toml")]
     Demo {
         /// World file.
         file: PathBuf,

@@ -3,6 +3,9 @@
 use super::io::{load_world, write_text};
 use super::overrides::{FrictionArgs, PlanArgs};
 use clap::Args;
+use pullsense::batch::{
+    BatchJob, BatchRecord, BatchTag, Provenance, ResultsHeader, ResultsKind, Shard, results_text,
+};
 use pullsense::config::Config;
 use pullsense::eval::{RunOutput, RunSettings, RunStatus, run_world, run_world_recorded};
 use pullsense::render::{PageConfig, render_exploration, render_replay};
@@ -11,6 +14,11 @@ use pullsense::world::World;
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
+#[command(after_help = "Examples:
+  pullsense run worlds/v-groove.toml
+  pullsense run worlds/fig18-complex.toml --svg fig18.svg --html fig18.html
+  pullsense run worlds/round-bowl.toml --backend ideal --json run.jsonl
+  pullsense run worlds/sawtooth.toml --strategy naive --mu-s 1.0 --mu-k 0.8")]
 pub struct RunArgs {
     /// World file.
     file: PathBuf,
@@ -18,11 +26,12 @@ pub struct RunArgs {
     plan: PlanArgs,
     #[command(flatten)]
     friction: FrictionArgs,
-    /// Write the run record as JSON.
-    #[arg(long)]
+    /// Write the run as a results file of one record (its header line, then the record), which
+    /// `replay`, `export` and `compare` read like a batch's.
+    #[arg(long, value_name = "FILE")]
     json: Option<PathBuf>,
     /// Draw the exploration as SVG.
-    #[arg(long)]
+    #[arg(long, value_name = "FILE")]
     svg: Option<PathBuf>,
     /// Write the replay page: one self-contained HTML file animating the run (the run is
     /// recorded only when this is given).
@@ -50,7 +59,27 @@ pub fn run(args: RunArgs, config: &Config) -> anyhow::Result<i32> {
     report(&out);
     let r = &out.record;
     if let Some(path) = &args.json {
-        write_text(path, &format!("{}\n", serde_json::to_string(r)?))?;
+        let spec = args.file.display().to_string();
+        let job = BatchJob {
+            index: 0,
+            world: std::sync::Arc::new(world.clone()),
+            settings: settings.clone(),
+        };
+        let jobs = [job];
+        let header = ResultsHeader::of(
+            ResultsKind::Run,
+            &jobs,
+            &[],
+            Shard::WHOLE,
+            &Provenance::of_this_process(&[spec], 1),
+        );
+        let record = BatchRecord {
+            index: 0,
+            run: r.clone(),
+            batch: Some(BatchTag::of(&jobs, Shard::WHOLE)),
+        };
+        write_text(path, &results_text(Some(&header), &[record]))?;
+        println!("  wrote {}", path.display());
     }
     if let (Some(path), Some(exp), Some(touch)) = (&args.svg, &out.exploration, &out.touch) {
         write_text(path, &render_exploration(&world, touch, exp, r))?;

@@ -1,7 +1,7 @@
 //! `pullsense sweep`: a grid of strategies × drives × friction settings × leans × reference
 //! torques over a set of worlds, as CSV and pictures, with the recommended band per setting.
 
-use super::batch_cmd::{Execution, execute, report_failures};
+use super::batch_cmd::{Execution, execute, report_failures, write_summary_json};
 use super::io::bad;
 use super::overrides::ResumeArgs;
 use super::results_file::read_complete;
@@ -10,13 +10,17 @@ use super::sweep_grid::{GridArgs, grid};
 use super::sweep_report::{Pictures, report};
 use super::world_spec;
 use clap::Args;
-use pullsense::batch::{BatchJob, BatchTag, Shard, sweep_rows};
+use pullsense::batch::{BatchJob, BatchTag, ResultsKind, Shard, sweep_rows};
 use pullsense::config::Config;
 use pullsense::eval::{Backend, RunSettings, Strategy};
 use std::path::PathBuf;
 use std::sync::Arc;
 
 #[derive(Debug, Args)]
+#[command(after_help = "Examples:
+  pullsense sweep --mu-s 0.3,0.6,0.9 --mu-ratio 0.8 --tau0 0.1,0.2,0.3,0.5 --worlds random:12 -o tau.csv --plot tau.svg
+  pullsense sweep --mu-s 0.2:1.0:5 --tau0 0.3 --strategy pulling,pushing,naive --worlds random:20 -o thesis.csv --friction-plot thesis.svg
+  pullsense sweep --mu-s 0.2:1.2:6 --tau0 0.3 --lean 20,35,50,65 --strategy pulling,pushing --worlds random:5 -o jam.csv --jam-map jam.svg")]
 pub struct SweepArgs {
     #[command(flatten)]
     grid: GridArgs,
@@ -27,7 +31,7 @@ pub struct SweepArgs {
     #[arg(long, default_value = "physics")]
     backend: Backend,
     /// Worker threads; default: all cores.
-    #[arg(long, default_value_t = 0)]
+    #[arg(short = 'j', long, default_value_t = 0)]
     threads: usize,
     /// Seed of the sensor noise.
     #[arg(long, default_value_t = 0)]
@@ -35,12 +39,16 @@ pub struct SweepArgs {
     /// CSV output, one row per grid point. The runs go to the same path with `.runs.jsonl`
     /// unless `--runs` says otherwise. Not with `--shard` (a shard writes only its runs).
     #[arg(
+        short,
         long,
         value_name = "FILE",
         required_unless_present = "shard",
         conflicts_with = "shard"
     )]
     out: Option<PathBuf>,
+    /// Also write the rows and the recommended bands as JSON.
+    #[arg(long, value_name = "FILE", conflicts_with = "shard")]
+    summary_json: Option<PathBuf>,
     /// Draw success and time against tau0 as SVG (one line per strategy, friction setting, drive
     /// and lean).
     #[arg(long, value_name = "FILE", conflicts_with = "shard")]
@@ -142,6 +150,9 @@ pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
                 threads: args.threads,
                 out: &runs_path,
                 existing: args.resume.existing(),
+                kind: ResultsKind::Sweep,
+                labels: &[],
+                world_specs: &args.worlds,
             }
             .shard(shard),
         )?;
@@ -173,6 +184,11 @@ pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
         ),
     };
     report(&rows, out, &pictures)?;
+    if let Some(path) = &args.summary_json {
+        let bands = pullsense::batch::recommend_bands(&rows);
+        let summary = serde_json::json!({ "rows": rows, "bands": bands });
+        write_summary_json(path, &summary, &config.success, &records)?;
+    }
     println!("  {:.1} s wall", t0.elapsed().as_secs_f64());
     Ok(if report_failures(&records) { 1 } else { 0 })
 }

@@ -13,12 +13,18 @@ use std::time::Instant;
 #[derive(Debug, Subcommand)]
 pub enum WorldCommand {
     /// Validate world files: one line per valid file, a one-line error (exit 2) per invalid one.
+    #[command(after_help = "Examples:
+  pullsense world check worlds/*.toml
+  pullsense world check my-world.toml || echo \"exit $? (2: the line names the field and the rule)\"")]
     Check {
         /// World files (TOML, format 1).
         #[arg(required = true)]
         files: Vec<PathBuf>,
     },
     /// Write a seeded random world (byte-identical for the same seed and family).
+    #[command(after_help = "Examples:
+  pullsense world gen --seed 7 --family undercut --out w.toml
+  pullsense world gen --seed 123 > w.toml")]
     Gen {
         /// Seed.
         #[arg(long)]
@@ -31,6 +37,9 @@ pub enum WorldCommand {
         out: Option<PathBuf>,
     },
     /// Touchability of each lid's contour for a probe.
+    #[command(after_help = "Examples:
+  pullsense world oracle worlds/fig18-complex.toml
+  pullsense world oracle worlds/two-lids.toml --probe-length 0.3 --probe-radius 0 --json")]
     Oracle {
         /// World file.
         file: PathBuf,
@@ -41,6 +50,8 @@ pub enum WorldCommand {
         json: bool,
     },
     /// Draw a world with its touchable and never-touchable contour as SVG.
+    #[command(after_help = "Examples:
+  pullsense world render worlds/fig18-complex.toml --svg fig18.svg")]
     Render {
         /// World file.
         file: PathBuf,
@@ -51,6 +62,9 @@ pub enum WorldCommand {
         probe: ProbeArgs,
     },
     /// Oracle statistics over many random worlds (in parallel).
+    #[command(after_help = "Examples:
+  pullsense world survey --count 500 --family shelves
+  pullsense world survey --count 200 --seed 1000 -j 2")]
     Survey {
         /// Number of worlds.
         #[arg(long, default_value_t = 200)]
@@ -62,7 +76,7 @@ pub enum WorldCommand {
         #[arg(long, default_value = "mixed")]
         family: Family,
         /// Worker threads (default: all cores).
-        #[arg(long)]
+        #[arg(short = 'j', long)]
         threads: Option<usize>,
     },
 }

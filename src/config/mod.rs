@@ -49,16 +49,40 @@ impl Config {
             message,
         };
         let cfg: Config = toml::from_str(text).map_err(|e| {
-            let line = e
-                .span()
-                .map(|s| text[..s.start.min(text.len())].lines().count().max(1))
-                .unwrap_or(1);
-            err(format!(
-                "line {line}: {}",
-                e.message().split_whitespace().collect::<Vec<_>>().join(" ")
-            ))
+            let message = e.message().split_whitespace().collect::<Vec<_>>().join(" ");
+            // The parser places an unknown key at its table; the key's own line is better.
+            let unknown_key_line = message
+                .strip_prefix("unknown field `")
+                .and_then(|r| r.split('`').next())
+                .and_then(|k| key_line(text, k));
+            let line = unknown_key_line.unwrap_or_else(|| {
+                e.span()
+                    .map(|s| text[..s.start.min(text.len())].lines().count().max(1))
+                    .unwrap_or(1)
+            });
+            let rule = if message.contains("unknown field") || message.contains("unknown variant") {
+                "known-keys"
+            } else if message.contains("missing field") {
+                "required-keys"
+            } else if message.contains("invalid type") || message.contains("invalid value") {
+                "field-type"
+            } else {
+                "toml-syntax"
+            };
+            match (rule, key_at(text, line)) {
+                ("field-type", Some(key)) => err(format!(
+                    "line {line}: field `{key}`: {message} [rule: {rule}]"
+                )),
+                _ => err(format!("line {line}: {message} [rule: {rule}]")),
+            }
         })?;
-        cfg.validate().map_err(err)?;
+        cfg.validate()
+            .map_err(|m| match field_of(&m).and_then(|f| field_line(text, f)) {
+                Some(line) => err(format!("line {line}: {m}")),
+                None => err(format!(
+                    "{m} (the field is not set in this file: its default breaks the rule)"
+                )),
+            })?;
         Ok(cfg)
     }
 
@@ -76,7 +100,7 @@ impl Config {
                 crate::sim::Drive::Compliant => "compliant",
             };
             return Err(format!(
-                "field `rig.{name}.kd_ns_per_m`: the drive's damping ratio kd/(2·sqrt(kp·m)) is {zeta:.3}, below {} (the arm does not settle at the end of a free move)",
+                "field `rig.{name}.kd_ns_per_m`: the drive's damping ratio kd/(2·sqrt(kp·m)) is {zeta:.3}, below {} (the arm does not settle at the end of a free move) [rule: drive-damping]",
                 crate::sim::MIN_DRIVE_DAMPING_RATIO
             ));
         }
@@ -85,19 +109,19 @@ impl Config {
         let o = &self.oracle;
         if !(o.spacing_m > 0.0 && o.spacing_m <= 0.01) {
             return Err(format!(
-                "field `oracle.spacing_m`: {} is outside 0 < spacing_m <= 0.01 m",
+                "field `oracle.spacing_m`: {} is outside 0 < spacing_m <= 0.01 m [rule: range]",
                 o.spacing_m
             ));
         }
         if !(o.bisect_tol_m > 0.0 && o.bisect_tol_m <= o.spacing_m) {
             return Err(format!(
-                "field `oracle.bisect_tol_m`: {} is outside 0 < bisect_tol_m <= spacing_m",
+                "field `oracle.bisect_tol_m`: {} is outside 0 < bisect_tol_m <= spacing_m [rule: range]",
                 o.bisect_tol_m
             ));
         }
         if !(2..=1000).contains(&o.vertex_normals) {
             return Err(format!(
-                "field `oracle.vertex_normals`: {} is outside 2..=1000",
+                "field `oracle.vertex_normals`: {} is outside 2..=1000 [rule: range]",
                 o.vertex_normals
             ));
         }
@@ -105,9 +129,170 @@ impl Config {
     }
 }
 
+/// The dotted field a validation message names (`field \`rig.mu_k\`: …`).
+fn field_of(message: &str) -> Option<&str> {
+    message.strip_prefix("field `")?.split('`').next()
+}
+
+/// The dotted name of the key set on `line` (from 1) of `text`, with its table.
+fn key_at(text: &str, line: usize) -> Option<String> {
+    let mut table = String::new();
+    for (i, raw) in text.lines().enumerate() {
+        let t = raw.split('#').next().unwrap_or("").trim();
+        if let Some(h) = t.strip_prefix('[') {
+            table = h
+                .trim_start_matches('[')
+                .trim_end_matches(']')
+                .trim()
+                .to_string();
+        } else if i + 1 == line {
+            let key = t.split_once('=')?.0.trim().trim_matches('"');
+            return Some(if table.is_empty() {
+                key.to_string()
+            } else {
+                format!("{table}.{key}")
+            });
+        }
+    }
+    None
+}
+
+/// The first line (from 1) of `text` whose key is `key` (in any table).
+fn key_line(text: &str, key: &str) -> Option<usize> {
+    text.lines()
+        .position(|raw| {
+            let line = raw.split('#').next().unwrap_or("").trim();
+            line.split_once('=')
+                .is_some_and(|(k, _)| k.trim().trim_matches('"') == key)
+        })
+        .map(|i| i + 1)
+}
+
+/// The line (from 1) of `text` that sets `field` (`rig.stiff.kp_n_per_m`, `rig.torque_limits_nm[2]`):
+/// the key itself, or the inline table or array holding it. `None` when the file does not set
+/// it (the value is the default's, and a rule across fields failed).
+fn field_line(text: &str, field: &str) -> Option<usize> {
+    let want: Vec<&str> = field
+        .split('.')
+        .map(|p| p.split('[').next().unwrap_or(p))
+        .collect();
+    let mut table: Vec<String> = Vec::new();
+    let mut best: Option<(usize, usize)> = None;
+    for (i, raw) in text.lines().enumerate() {
+        let line = raw.split('#').next().unwrap_or("").trim();
+        if let Some(header) = line.strip_prefix('[') {
+            let name = header.trim_start_matches('[').trim_end_matches(']');
+            table = name.split('.').map(|p| p.trim().to_string()).collect();
+            continue;
+        }
+        let Some((key, _)) = line.split_once('=') else {
+            continue;
+        };
+        let mut path = table.clone();
+        path.extend(
+            key.split('.')
+                .map(|k| k.trim().trim_matches('"').to_string()),
+        );
+        let depth = path.len();
+        if depth <= want.len()
+            && path.iter().zip(&want).all(|(a, b)| a == b)
+            && best.is_none_or(|(d, _)| depth > d)
+        {
+            best = Some((depth, i + 1));
+        }
+    }
+    best.map(|(_, line)| line)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_rule_broken_in_a_file_names_its_line_and_rule() {
+        let text = "# mine\n[rig]\nmu_s = 0.3\nmu_k = 0.5\nstiff = { kp_n_per_m = -1.0, kd_ns_per_m = 1.0 }\n";
+        let e = Config::from_toml_str(text, "c.toml")
+            .unwrap_err()
+            .to_string();
+        assert_eq!(
+            e,
+            "c.toml: line 4: field `rig.mu_k`: 0.5 must be <= mu_s = 0.3 [rule: mu-k-at-most-mu-s]"
+        );
+        let e = Config::from_toml_str(
+            "[rig]\nmu_s = 0.9\n\n[rig.stiff]\nkp_n_per_m = -1.0\nkd_ns_per_m = 1.0\n",
+            "c.toml",
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.starts_with("c.toml: line 5: field `rig.stiff.kp_n_per_m`"),
+            "{e}"
+        );
+        assert!(e.ends_with("[rule: positive]"), "{e}");
+        let e = Config::from_toml_str(
+            "[rig]\nstiff = { kp_n_per_m = -1.0, kd_ns_per_m = 1.0 }\n",
+            "c.toml",
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.starts_with("c.toml: line 2: "), "{e}");
+        // A rule across fields whose broken field keeps its default: no line to name.
+        let e = Config::from_toml_str("[rig]\nmu_s = 0.2\n", "c.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("c.toml: field `rig.mu_k`: 0.5 must be <= mu_s = 0.2"),
+            "{e}"
+        );
+        assert!(e.contains("not set in this file"), "{e}");
+        let e = Config::from_toml_str("[rig]\n\nmu_z = 0.1\n", "c.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("c.toml: line 3: unknown field `mu_z`")
+                && e.ends_with("[rule: known-keys]"),
+            "{e}"
+        );
+        let e = Config::from_toml_str("[rig]\nmu_k = 0.9\n", "c.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("c.toml: line 2: field `rig.mu_k`"), "{e}");
+    }
+
+    #[test]
+    fn every_validation_message_names_a_field_and_a_rule() {
+        let bad = [
+            "[rig]\ndt_s = 0.5",
+            "[rig]\ntau0_nm = 0.01",
+            "[rig]\ntau0_nm = 9.0",
+            "[rig]\nsolver_iterations = 0",
+            "[rig]\nmu_z = 0.1",
+            "[rig.stiff]\nkp_n_per_m = 1.0",
+            "[rig]\nmu_s = \"high\"",
+            "[rig\nmu_s = 0.1",
+            "[rig]\nprobe_mass_kg = 0.0",
+            "[rig]\nforce_noise_n = -1.0",
+            "[rig]\ncompliant = { kp_n_per_m = 200.0, kd_ns_per_m = 1.0 }\ndrive = \"compliant\"",
+            "[rig.probe]\nradius_m = 0.005",
+            "[planner]\nlean_rad = 2.0",
+            "[planner]\npasses = [\"fan\", \"fan\"]",
+            "[planner.lines]\nfan_lid = [2.0]",
+            "[oracle]\nspacing_m = 1.0",
+            "[success]\nmin_coverage = 2.0",
+        ];
+        for text in bad {
+            let e = Config::from_toml_str(text, "c.toml")
+                .unwrap_err()
+                .to_string();
+            assert!(e.starts_with("c.toml: line "), "{text}: {e}");
+            // A field where one is broken; a syntax error has none to name.
+            assert!(
+                e.contains("field `") || e.contains("[rule: toml-syntax]"),
+                "{text}: {e}"
+            );
+            assert!(e.contains("[rule: "), "{text}: {e}");
+        }
+    }
 
     #[test]
     fn embedded_default_is_the_default() {

@@ -37,7 +37,9 @@ impl SuccessCriteria {
             if (0.0..=1.0).contains(&v) {
                 Ok(())
             } else {
-                Err(format!("field `success.{name}`: {v} is outside 0..=1"))
+                Err(format!(
+                    "field `success.{name}`: {v} is outside 0..=1 [rule: fraction]"
+                ))
             }
         };
         unit("min_coverage", self.min_coverage)?;
@@ -48,7 +50,7 @@ impl SuccessCriteria {
         ] {
             if !(v >= 0.0 && v.is_finite()) {
                 return Err(format!(
-                    "field `success.{name}`: {v} must be a finite length >= 0"
+                    "field `success.{name}`: {v} must be a finite length >= 0 [rule: non-negative]"
                 ));
             }
         }

@@ -7,5 +7,5 @@ mod run;
 
 pub use crate::planner::{PrimitiveTime, Reason};
 pub use metrics::{Metrics, score};
-pub use record::{RunRecord, RunStatus};
+pub use record::{RECORD_DIGITS, RunRecord, RunStatus, round_json_floats, round_to_record};
 pub use run::{Backend, RunOutput, RunSettings, Strategy, run_world, run_world_recorded};

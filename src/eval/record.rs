@@ -129,7 +129,55 @@ pub struct RunRecord {
     pub wall_time_s: f64,
 }
 
+/// Significant digits of every float a record holds. The rig computes in `f32` (about 7
+/// digits), and 7 digits keep 0.1 µm of a metre and 1 ms of 1000 s: the digits beyond mean
+/// nothing, and without this a record would read `0.16999999999999998`.
+pub const RECORD_DIGITS: i32 = 7;
+
+/// `v` to [`RECORD_DIGITS`] significant digits (infinities and NaN as they are, `-0` as `0`).
+pub fn round_to_record(v: f64) -> f64 {
+    if v == 0.0 {
+        return 0.0; // and -0.0 as 0
+    }
+    if !v.is_finite() {
+        return v;
+    }
+    // Decimal rounding through the formatter: exact for every magnitude, and the nearest
+    // double to the rounded decimal, which prints back as that decimal.
+    format!("{:.*e}", (RECORD_DIGITS - 1) as usize, v)
+        .parse()
+        .unwrap_or(v)
+}
+
+/// Every float in `v` to [`RECORD_DIGITS`] significant digits (records, summaries).
+pub fn round_json_floats(v: &mut serde_json::Value) {
+    match v {
+        serde_json::Value::Number(n) if n.is_f64() => {
+            if let Some(x) = n
+                .as_f64()
+                .map(round_to_record)
+                .and_then(serde_json::Number::from_f64)
+            {
+                *n = x;
+            }
+        }
+        serde_json::Value::Array(a) => a.iter_mut().for_each(round_json_floats),
+        serde_json::Value::Object(m) => m.values_mut().for_each(round_json_floats),
+        _ => {}
+    }
+}
+
 impl RunRecord {
+    /// This record with every float to [`RECORD_DIGITS`] significant digits, as it is written
+    /// (and read back: a rounded record survives the round trip unchanged).
+    pub fn rounded(self) -> RunRecord {
+        let Ok(mut v) = serde_json::to_value(&self) else {
+            return self;
+        };
+        round_json_floats(&mut v);
+        serde_json::from_value(v).unwrap_or(self)
+    }
+
     /// Whether this run meets `c` (every criterion).
     pub fn succeeded(&self, c: &SuccessCriteria) -> bool {
         let m = &self.metrics;
@@ -140,5 +188,27 @@ impl RunRecord {
             && m.shape_error_max_m <= c.max_shape_error_m
             && m.false_w3_m / touchable <= c.max_false_w3_frac
             && self.pushing_slide_m <= c.max_pushing_slide_m
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn record_floats_round_to_seven_digits_at_every_magnitude() {
+        for (v, want) in [
+            (0.16999999999999998, "0.17"),
+            (1.6651390000000002e-17, "1.665139e-17"),
+            (102.34567891, "102.3457"),
+            (-3.0e22 / 7.0, "-4.285714e+21"),
+            (0.30000000000000004, "0.3"),
+        ] {
+            let r = round_to_record(v);
+            assert_eq!(serde_json::to_string(&r).unwrap(), want);
+            assert_eq!(round_to_record(r), r, "idempotent");
+        }
+        assert!(round_to_record(f64::NAN).is_nan());
+        assert_eq!(round_to_record(0.0), 0.0);
     }
 }

@@ -103,7 +103,7 @@ impl std::str::FromStr for Strategy {
 }
 
 /// What to run.
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct RunSettings {
     /// The backend.
     pub backend: Backend,
@@ -281,7 +281,7 @@ fn run(
             record.reason = Some(reason);
             record.wall_time_s = t0.elapsed().as_secs_f64();
             let out = RunOutput {
-                record,
+                record: record.rounded(),
                 exploration: None,
                 touch: None,
             };
@@ -325,7 +325,7 @@ fn run(
     record.steps = steps;
     record.wall_time_s = t0.elapsed().as_secs_f64();
     let out = RunOutput {
-        record,
+        record: record.rounded(),
         exploration: Some(exp),
         touch: Some(touch),
     };

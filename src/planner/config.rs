@@ -379,8 +379,19 @@ impl PlannerConfig {
 
     /// Check the fields; the message names the field and the rule.
     pub fn validate(&self) -> Result<(), String> {
-        let field =
-            |name: &str, rule: &str, v: String| Err(format!("field `planner.{name}`: {v} {rule}"));
+        let field = |name: &str, rule: &str, v: String| {
+            // The rule's tag: what kind of bound the field broke.
+            let tag = if rule.contains("twice") {
+                "unique-names"
+            } else if rule.contains("fraction") {
+                "fraction"
+            } else if rule.contains("at least 1") || rule.contains("> 0") {
+                "positive"
+            } else {
+                "range"
+            };
+            Err(format!("field `planner.{name}`: {v} {rule} [rule: {tag}]"))
+        };
         if !(self.lean_rad > 0.0 && self.lean_rad < std::f64::consts::FRAC_PI_2) {
             return field(
                 "lean_rad",

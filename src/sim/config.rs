@@ -241,7 +241,7 @@ impl RigConfig {
         // scoring tolerance max(eps, 1 mm) and the shape criterion.
         if self.probe.radius_m > MAX_PROBE_RADIUS_M {
             return Err(format!(
-                "field `rig.probe.radius_m`: {} exceeds {MAX_PROBE_RADIUS_M} m (the rig explores with a probe of radius up to 2 mm)",
+                "field `rig.probe.radius_m`: {} exceeds {MAX_PROBE_RADIUS_M} m (the rig explores with a probe of radius up to 2 mm) [rule: probe-radius-max]",
                 self.probe.radius_m
             ));
         }
@@ -249,14 +249,18 @@ impl RigConfig {
             if v.is_finite() && v > 0.0 {
                 Ok(())
             } else {
-                Err(format!("field `rig.{name}`: {v} must be a positive number"))
+                Err(format!(
+                    "field `rig.{name}`: {v} must be a positive number [rule: positive]"
+                ))
             }
         };
         let nonneg = |name: &str, v: f64| {
             if v.is_finite() && v >= 0.0 {
                 Ok(())
             } else {
-                Err(format!("field `rig.{name}`: {v} must be >= 0"))
+                Err(format!(
+                    "field `rig.{name}`: {v} must be >= 0 [rule: non-negative]"
+                ))
             }
         };
         pos("probe_mass_kg", self.probe_mass_kg)?;
@@ -270,7 +274,7 @@ impl RigConfig {
         if let Some(b) = self.base_m
             && !(b[0].is_finite() && b[1].is_finite())
         {
-            return Err("field `rig.base_m`: must be two finite numbers".into());
+            return Err("field `rig.base_m`: must be two finite numbers [rule: finite]".into());
         }
         for (i, &t) in self.torque_limits_nm.iter().enumerate() {
             pos(&format!("torque_limits_nm[{i}]"), t)?;
@@ -279,13 +283,13 @@ impl RigConfig {
         nonneg("mu_k", self.mu_k)?;
         if self.mu_k > self.mu_s {
             return Err(format!(
-                "field `rig.mu_k`: {} must be <= mu_s = {}",
+                "field `rig.mu_k`: {} must be <= mu_s = {} [rule: mu-k-at-most-mu-s]",
                 self.mu_k, self.mu_s
             ));
         }
         if self.mu_s > 3.0 {
             return Err(format!(
-                "field `rig.mu_s`: {} is outside 0 <= mu_s <= 3",
+                "field `rig.mu_s`: {} is outside 0 <= mu_s <= 3 [rule: range]",
                 self.mu_s
             ));
         }
@@ -296,13 +300,13 @@ impl RigConfig {
         // enough that the tip pushes and slides, moves time out and runs stall.
         if !(self.dt_s > 0.0 && self.dt_s <= MAX_DT_S) {
             return Err(format!(
-                "field `rig.dt_s`: {} is outside 0 < dt_s <= {MAX_DT_S} s (the rig is validated up to {MAX_DT_S} s)",
+                "field `rig.dt_s`: {} is outside 0 < dt_s <= {MAX_DT_S} s (the rig is validated up to {MAX_DT_S} s) [rule: dt-range]",
                 self.dt_s
             ));
         }
         if !(1..=64).contains(&self.solver_iterations) {
             return Err(format!(
-                "field `rig.solver_iterations`: {} is outside 1..=64",
+                "field `rig.solver_iterations`: {} is outside 1..=64 [rule: range]",
                 self.solver_iterations
             ));
         }
@@ -316,13 +320,13 @@ impl RigConfig {
         // threshold: traces keep losing the surface and runs end on the primitive budget.
         if !(self.tau0_nm.is_finite() && self.tau0_nm >= MIN_TAU0_NM) {
             return Err(format!(
-                "field `rig.tau0_nm`: {} is below {MIN_TAU0_NM} N·m (a smaller tracing torque does not keep the tip on the surface)",
+                "field `rig.tau0_nm`: {} is below {MIN_TAU0_NM} N·m (a smaller tracing torque does not keep the tip on the surface) [rule: tau0-min]",
                 self.tau0_nm
             ));
         }
         if self.tau0_nm > self.torque_limits_nm[2] {
             return Err(format!(
-                "field `rig.tau0_nm`: {} exceeds the end-joint torque limit {}",
+                "field `rig.tau0_nm`: {} exceeds the end-joint torque limit {} [rule: tau0-limit]",
                 self.tau0_nm, self.torque_limits_nm[2]
             ));
         }
@@ -330,7 +334,7 @@ impl RigConfig {
         // surface; faster traces overshoot what they follow and runs end on the area budget.
         if self.insert_speed_mps.is_finite() && self.insert_speed_mps < MIN_INSERT_SPEED_MPS {
             return Err(format!(
-                "field `rig.insert_speed_mps`: {} is below {MIN_INSERT_SPEED_MPS} m/s (slower insertions time out)",
+                "field `rig.insert_speed_mps`: {} is below {MIN_INSERT_SPEED_MPS} m/s (slower insertions time out) [rule: insert-speed-min]",
                 self.insert_speed_mps
             ));
         }
@@ -340,19 +344,19 @@ impl RigConfig {
                 && self.approach_speed_mps <= MAX_APPROACH_SPEED_MPS))
         {
             return Err(format!(
-                "field `rig.approach_speed_mps`: {} is neither 0 (off) nor within [insert_speed_mps = {}, {MAX_APPROACH_SPEED_MPS}] m/s (the fast approach is never slower than an insertion, and faster ones are not validated)",
+                "field `rig.approach_speed_mps`: {} is neither 0 (off) nor within [insert_speed_mps = {}, {MAX_APPROACH_SPEED_MPS}] m/s (the fast approach is never slower than an insertion, and faster ones are not validated) [rule: approach-speed]",
                 self.approach_speed_mps, self.insert_speed_mps
             ));
         }
         if self.cruise_speed_mps > MAX_CRUISE_SPEED_MPS {
             return Err(format!(
-                "field `rig.cruise_speed_mps`: {} exceeds {MAX_CRUISE_SPEED_MPS} m/s (faster cruises are not validated)",
+                "field `rig.cruise_speed_mps`: {} exceeds {MAX_CRUISE_SPEED_MPS} m/s (faster cruises are not validated) [rule: speed-max]",
                 self.cruise_speed_mps
             ));
         }
         if self.trace_speed_mps > MAX_TRACE_SPEED_MPS {
             return Err(format!(
-                "field `rig.trace_speed_mps`: {} exceeds {MAX_TRACE_SPEED_MPS} m/s (faster traces overshoot the surface they follow)",
+                "field `rig.trace_speed_mps`: {} exceeds {MAX_TRACE_SPEED_MPS} m/s (faster traces overshoot the surface they follow) [rule: speed-max]",
                 self.trace_speed_mps
             ));
         }

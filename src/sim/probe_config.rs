@@ -84,7 +84,7 @@ impl ProbeConfig {
     pub fn validate(&self) -> Result<(), String> {
         if !(self.radius_m >= 0.0 && self.radius_m <= 0.01) {
             return Err(format!(
-                "field `rig.probe.radius_m`: {} is outside 0 <= radius_m <= 0.01 m",
+                "field `rig.probe.radius_m`: {} is outside 0 <= radius_m <= 0.01 m [rule: range]",
                 self.radius_m
             ));
         }
@@ -92,24 +92,24 @@ impl ProbeConfig {
             && !((0.02..=5.0).contains(&l) && l > 2.0 * self.radius_m)
         {
             return Err(format!(
-                "field `rig.probe.length_m`: {l} is outside 0.02 <= length_m <= 5 m (and more than twice radius_m)"
+                "field `rig.probe.length_m`: {l} is outside 0.02 <= length_m <= 5 m (and more than twice radius_m) [rule: range]"
             ));
         }
         if !(self.lid_width_frac > 0.0 && self.lid_width_frac <= 5.0) {
             return Err(format!(
-                "field `rig.probe.lid_width_frac`: {} is outside 0 < lid_width_frac <= 5",
+                "field `rig.probe.lid_width_frac`: {} is outside 0 < lid_width_frac <= 5 [rule: range]",
                 self.lid_width_frac
             ));
         }
         if !((0.02..=5.0).contains(&self.min_length_m) && self.min_length_m > 2.0 * self.radius_m) {
             return Err(format!(
-                "field `rig.probe.min_length_m`: {} is outside 0.02 <= min_length_m <= 5 m (and more than twice radius_m)",
+                "field `rig.probe.min_length_m`: {} is outside 0.02 <= min_length_m <= 5 m (and more than twice radius_m) [rule: range]",
                 self.min_length_m
             ));
         }
         if !(0.0..=1.0).contains(&self.clearance_m) {
             return Err(format!(
-                "field `rig.probe.clearance_m`: {} is outside 0 <= clearance_m <= 1 m",
+                "field `rig.probe.clearance_m`: {} is outside 0 <= clearance_m <= 1 m [rule: range]",
                 self.clearance_m
             ));
         }

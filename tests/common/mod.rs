@@ -117,11 +117,32 @@ pub fn scratch(name: &str) -> PathBuf {
     dir
 }
 
-/// The records of a results file, without the wall time (the one field allowed to differ).
-pub fn records_without_wall_time(path: &Path) -> Vec<serde_json::Value> {
+/// The header line of a results file (its first line), as JSON.
+pub fn header(path: &Path) -> serde_json::Value {
+    let text = std::fs::read_to_string(path).unwrap();
+    let first = text
+        .lines()
+        .next()
+        .expect("a results file has a header line");
+    let v: serde_json::Value = serde_json::from_str(first).unwrap();
+    assert_eq!(v["pullsense_results"], 2, "{first}");
+    v
+}
+
+/// The record lines of a results file (the header line left out).
+pub fn record_lines(path: &Path) -> Vec<String> {
     std::fs::read_to_string(path)
         .unwrap()
         .lines()
+        .filter(|l| !l.starts_with("{\"pullsense_results\""))
+        .map(String::from)
+        .collect()
+}
+
+/// The records of a results file, without the wall time (the one field allowed to differ).
+pub fn records_without_wall_time(path: &Path) -> Vec<serde_json::Value> {
+    record_lines(path)
+        .iter()
         .map(|l| {
             let mut v: serde_json::Value = serde_json::from_str(l).unwrap();
             v.as_object_mut().unwrap().remove("wall_time_s");
