@@ -35,6 +35,19 @@ pub fn draw_world(
     width_px: f64,
     footer_px: f64,
 ) -> (SvgCanvas, f64) {
+    draw_world_with(world, touch, extra, width_px, footer_px, 3.0)
+}
+
+/// [`draw_world`] with the contour drawn `band_px` wide (a wide band shows under what a run
+/// drew over it).
+pub fn draw_world_with(
+    world: &World,
+    touch: Option<&Touchability>,
+    extra: &[Vec2],
+    width_px: f64,
+    footer_px: f64,
+    band_px: f64,
+) -> (SvgCanvas, f64) {
     let pts = world.surface().points();
     let (mut min, mut max) = (
         v2(f64::INFINITY, f64::INFINITY),
@@ -65,7 +78,7 @@ pub fn draw_world(
         let (a, b) = world.lid_points(lid);
         cv.polyline(
             contour.points(),
-            &Style::stroke(WorldPalette::TOUCHABLE, 3.0),
+            &Style::stroke(WorldPalette::TOUCHABLE, band_px),
         );
         if let Some(t) = touch.and_then(|t| t.lids.get(k)) {
             // Stretches under half a millimetre (a round probe's corner gaps) would only
@@ -77,7 +90,7 @@ pub fn draw_world(
             {
                 cv.polyline(
                     contour.slice(iv[0], iv[1]).points(),
-                    &Style::stroke(WorldPalette::UNTOUCHABLE, 4.0),
+                    &Style::stroke(WorldPalette::UNTOUCHABLE, band_px + 1.0),
                 );
             }
         }
