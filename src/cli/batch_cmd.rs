@@ -205,15 +205,7 @@ pub fn run(args: BatchArgs, config: &Config) -> anyhow::Result<i32> {
         args.out.display()
     );
     print!("{summary}");
-    let c = &config.success;
-    println!(
-        "  (success: {}coverage >= {}, shape error <= {} mm, false W3 <= {}%, pushing slide <= {} mm)",
-        if c.require_complete { "complete, " } else { "" },
-        c.min_coverage,
-        c.max_shape_error_m * 1e3,
-        c.max_false_w3_frac * 100.0,
-        c.max_pushing_slide_m * 1e3
-    );
+    println!("  (success: {})", config.success.describe());
     println!(
         "  {:.1} s wall for this invocation on {} threads",
         t0.elapsed().as_secs_f64(),

@@ -177,10 +177,12 @@ pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
         friction_plot: args.friction_plot.clone(),
         jam_map: args.jam_map.clone(),
         stick_slip: args.stick_slip_plot.clone(),
-        title: format!(
-            "pullsense sweep: {} worlds, {} backend",
-            n,
+        title: pullsense::render::plot_title(
+            "pullsense sweep",
+            &rows,
+            &args.worlds.join(" "),
             args.backend.name(),
+            &config.success,
         ),
     };
     report(&rows, out, &pictures)?;

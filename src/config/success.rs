@@ -31,6 +31,27 @@ impl Default for SuccessCriteria {
 }
 
 impl SuccessCriteria {
+    /// The criteria in words: `complete, coverage >= 0.95, shape error <= 2 mm, false W3 <= 2%,
+    /// pushing slide <= 1 mm` (a slide bound of a metre or more reads `pushing slide not judged`).
+    pub fn describe(&self) -> String {
+        let slide = if self.max_pushing_slide_m >= 1.0 {
+            "pushing slide not judged".to_string()
+        } else {
+            format!("pushing slide <= {} mm", self.max_pushing_slide_m * 1e3)
+        };
+        format!(
+            "{}coverage >= {}, shape error <= {} mm, false W3 <= {}%, {slide}",
+            if self.require_complete {
+                "complete, "
+            } else {
+                ""
+            },
+            self.min_coverage,
+            self.max_shape_error_m * 1e3,
+            self.max_false_w3_frac * 100.0,
+        )
+    }
+
     /// Check the fields' ranges; the message names the field.
     pub fn validate(&self) -> Result<(), String> {
         let unit = |name: &str, v: f64| {

@@ -49,7 +49,7 @@ fn draw(
     title: &str,
 ) -> Result<(), Box<dyn std::error::Error>> {
     root.fill(&WHITE)?;
-    let root = root.titled(title, ("sans-serif", 20))?;
+    let root = super::sweep_plot::titled(root, title)?;
     let (top, bottom) = root.split_vertically(380);
     let mut lines: Vec<Line> = Vec::new();
     for r in rows {
@@ -114,7 +114,7 @@ fn draw(
         })
         .collect();
     let at = (x.clone(), "static friction mu_s");
-    success_panel(&top, at, &success, SeriesLabelPosition::MiddleRight)?;
+    success_panel(&top, at, &success)?;
 
     let coverage: Vec<_> = lines
         .iter()

@@ -50,18 +50,19 @@ pub fn render_jam_map(map: &JamMap, title: &str) -> Result<String, String> {
             drives.push(&p.drive);
         }
     }
+    // The title's first line, and a smaller one per line of settings under it.
+    let title_h = TITLE_H.max(34 + 17 * title.lines().count().saturating_sub(1) as u32 + 6);
     let size = (
         PANEL.0 * cols.len().max(1) as u32,
-        TITLE_H + PANEL.1 * drives.len().max(1) as u32 + KEY_H,
+        title_h + PANEL.1 * drives.len().max(1) as u32 + KEY_H,
     );
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
         let err = |e: &dyn std::fmt::Display| format!("drawing the jam map: {e}");
         root.fill(&WHITE).map_err(|e| err(&e))?;
-        let (head, rest) = root.split_vertically(TITLE_H);
-        head.titled(title, ("sans-serif", 20))
-            .map_err(|e| err(&e))?;
+        let (head, rest) = root.split_vertically(title_h);
+        super::sweep_plot::titled(&head, title).map_err(|e| err(&e))?;
         let (body, key) = rest.split_vertically(PANEL.1 * drives.len().max(1) as u32);
         let areas = body.split_evenly((drives.len().max(1), cols.len().max(1)));
         for (row, drive) in drives.iter().enumerate() {

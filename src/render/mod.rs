@@ -21,5 +21,5 @@ pub use replay_data::{PageConfig, page_data, thin};
 pub use replay_page::render_replay;
 pub use stick_slip_plot::render_stick_slip;
 pub use svg::{Style, SvgCanvas};
-pub use sweep_plot::render_sweep;
+pub use sweep_plot::{plot_title, render_sweep};
 pub use world_view::{WorldPalette, draw_world, legend, render_world};

@@ -25,7 +25,7 @@ fn draw(
     title: &str,
 ) -> Result<(), Box<dyn std::error::Error>> {
     root.fill(&WHITE)?;
-    let root = root.titled(title, ("sans-serif", 20))?;
+    let root = super::sweep_plot::titled(root, title)?;
     let (root, key) = root.split_horizontally(700);
     let pts = || lines.iter().flat_map(|l| l.points.iter().copied());
     let (g_lo, g_hi) = pts().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (g, _)| {

@@ -15,6 +15,81 @@ pub(super) const PALETTE: [RGBColor; 8] = [
     RGBColor(23, 190, 207),
 ];
 
+/// A picture's title: `head`, then what it was made from and under (the worlds, the backend,
+/// every grid axis that holds one value, the ones that vary) and the success criteria, one line
+/// each, so two pictures of different data never share a title.
+pub fn plot_title(
+    head: &str,
+    rows: &[SweepRow],
+    worlds: &str,
+    backend: &str,
+    criteria: &crate::config::SuccessCriteria,
+) -> String {
+    let mut fixed = Vec::new();
+    let mut varied = Vec::new();
+    let mut axis = |name: &str, values: Vec<String>, unit: &str| {
+        let mut v = values;
+        v.dedup();
+        let mut seen = Vec::new();
+        for x in v {
+            if !seen.contains(&x) {
+                seen.push(x);
+            }
+        }
+        match seen.len() {
+            0 => {}
+            1 => fixed.push(format!("{name} {}{unit}", seen[0])),
+            n if n > 5 => varied.push(format!(
+                "{name} {}–{}{unit} ({n} values)",
+                seen[0],
+                seen[n - 1]
+            )),
+            _ => varied.push(format!("{name} {}{unit}", seen.join(", "))),
+        }
+    };
+    axis(
+        "strategy",
+        rows.iter().map(|r| r.strategy.clone()).collect(),
+        "",
+    );
+    axis("mu_s", rows.iter().map(|r| r.mu_s.to_string()).collect(), "");
+    let ratios: Vec<String> = rows
+        .iter()
+        .map(|r| {
+            if r.mu_s > 0.0 {
+                format!("{}", crate::batch::round_sig(r.mu_k / r.mu_s))
+            } else {
+                "–".to_string()
+            }
+        })
+        .filter(|s| s != "–")
+        .collect();
+    axis("mu_k/mu_s", ratios, "");
+    axis("tau0", rows.iter().map(|r| r.tau0.to_string()).collect(), " N·m");
+    axis(
+        "lean",
+        rows.iter()
+            .filter(|r| r.strategy != "naive" || rows.iter().all(|x| x.strategy == "naive"))
+            .map(|r| r.lean_deg.to_string())
+            .collect(),
+        "°",
+    );
+    axis("drive", rows.iter().map(|r| r.drive.clone()).collect(), "");
+    let runs: u64 = rows.iter().map(|r| r.runs).max().unwrap_or(0);
+    let mut lines = vec![
+        head.to_string(),
+        format!("worlds: {worlds} ({runs} per point), {backend} backend"),
+    ];
+    if !fixed.is_empty() {
+        lines.push(format!("fixed: {}", fixed.join(", ")));
+    }
+    if !varied.is_empty() {
+        lines.push(format!("varied: {}", varied.join("; ")));
+    }
+    lines.push(format!("success: {}", criteria.describe()));
+    lines.join("\n")
+}
+
 /// Draw `rows` as an SVG document; `title` goes on top.
 pub fn render_sweep(rows: &[SweepRow], title: &str) -> Result<String, String> {
     let mut svg = String::new();
@@ -29,9 +104,34 @@ pub fn render_sweep(rows: &[SweepRow], title: &str) -> Result<String, String> {
 
 pub(super) type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
 
+/// Put `title` on top of `area`: its first line as the title, any further lines (the settings
+/// and criteria the picture was made under) smaller beneath; returns the area left below.
+pub(super) fn titled<'a>(
+    area: &Area<'a>,
+    title: &str,
+) -> Result<Area<'a>, Box<dyn std::error::Error>> {
+    let mut lines = title.lines();
+    let head = lines.next().unwrap_or("");
+    let rest: Vec<&str> = lines.collect();
+    let (top, body) = area.split_vertically(34 + 17 * rest.len() as u32);
+    top.draw(&Text::new(
+        head.to_string(),
+        (12, 8),
+        ("sans-serif", 20).into_font(),
+    ))?;
+    for (i, line) in rest.iter().enumerate() {
+        top.draw(&Text::new(
+            line.to_string(),
+            (12, 34 + 17 * i as i32),
+            ("sans-serif", 13).into_font().color(&RGBColor(60, 60, 60)),
+        ))?;
+    }
+    Ok(body)
+}
+
 fn draw(root: &Area<'_>, rows: &[SweepRow], title: &str) -> Result<(), Box<dyn std::error::Error>> {
     root.fill(&WHITE)?;
-    let root = root.titled(title, ("sans-serif", 20))?;
+    let root = titled(root, title)?;
     let (top, bottom) = root.split_vertically(400);
     let settings = lines(rows);
     let leans = distinct(rows.iter().map(|r| r.lean_deg));
@@ -72,7 +172,7 @@ fn draw(root: &Area<'_>, rows: &[SweepRow], title: &str) -> Result<(), Box<dyn s
         })
         .collect();
     let at = (x.clone(), "tau0 (N·m)");
-    success_panel(&top, at, &success, SeriesLabelPosition::LowerRight)?;
+    success_panel(&top, at, &success)?;
 
     let time: Vec<_> = settings
         .iter()
@@ -102,9 +202,9 @@ pub(super) fn success_panel(
     area: &Area<'_>,
     (x, x_desc): (std::ops::Range<f64>, &str),
     lines: &[SuccessLine],
-    legend: SeriesLabelPosition,
 ) -> Result<(), Box<dyn std::error::Error>> {
-    let mut chart = ChartBuilder::on(area)
+    let (plot, key) = area.split_horizontally(area.dim_in_pixel().0.saturating_sub(KEY_W));
+    let mut chart = ChartBuilder::on(&plot)
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(60)
@@ -116,13 +216,10 @@ pub(super) fn success_panel(
         .draw()?;
     for l in lines {
         let c = l.colour;
-        chart
-            .draw_series(LineSeries::new(
-                l.points.iter().map(|&(x, rate, _, _)| (x, rate)),
-                c.stroke_width(2),
-            ))?
-            .label(l.label.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+        chart.draw_series(LineSeries::new(
+            l.points.iter().map(|&(x, rate, _, _)| (x, rate)),
+            c.stroke_width(2),
+        ))?;
         chart.draw_series(
             l.points
                 .iter()
@@ -134,14 +231,21 @@ pub(super) fn success_panel(
                 .map(|&(x, rate, _, _)| Circle::new((x, rate), 3, c.filled())),
         )?;
     }
-    chart
-        .configure_series_labels()
-        .position(legend)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()?;
+    // The key, beside the chart so that it covers no line.
+    for (i, l) in lines.iter().enumerate() {
+        let y = 24 + 20 * i as i32;
+        key.draw(&PathElement::new(vec![(4, y), (24, y)], l.colour.stroke_width(2)))?;
+        key.draw(&Text::new(
+            l.label.clone(),
+            (30, y - 6),
+            ("sans-serif", 12).into_font(),
+        ))?;
+    }
     Ok(())
 }
+
+/// Width of the key beside a panel, pixels.
+pub(super) const KEY_W: u32 = 200;
 
 /// A panel of lines with a dot at each point, one `(colour, points)` per line, over the
 /// `(x, y)` ranges, with the axes' descriptions.
@@ -151,7 +255,9 @@ pub(super) fn dotted_lines(
     (x_desc, y_desc): (&str, &str),
     lines: &[(RGBColor, Vec<(f64, f64)>)],
 ) -> Result<(), Box<dyn std::error::Error>> {
-    let mut chart = ChartBuilder::on(area)
+    // The same width as a success panel's chart, so the x axes line up.
+    let (plot, _key) = area.split_horizontally(area.dim_in_pixel().0.saturating_sub(KEY_W));
+    let mut chart = ChartBuilder::on(&plot)
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(60)
