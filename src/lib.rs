@@ -20,6 +20,7 @@ pub mod planner;
 pub mod probe;
 pub mod render;
 pub mod replay;
+pub mod report;
 pub mod sim;
 pub mod survey;
 pub mod world;

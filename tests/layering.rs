@@ -429,6 +429,16 @@ fn config_gathers_the_layers_settings_and_calls_nothing() {
 }
 
 #[test]
+fn the_results_document_reads_records_and_never_runs_anything() {
+    // The report renders what results files hold: it never drives a backend or a planner.
+    assert_allowed(
+        "report",
+        &["batch", "config", "eval", "render", "world::Family"],
+    );
+    assert_allowed("build_info", &[]);
+}
+
+#[test]
 fn only_sim_imports_rapier() {
     for (top, ds) in graph() {
         if top != "sim" {

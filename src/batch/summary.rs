@@ -214,9 +214,10 @@ impl Summary {
     }
 }
 
-impl fmt::Display for Summary {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let rows: [(&str, String); 14] = [
+impl Summary {
+    /// The summary as `(figure, value)` rows: the printed table's, and the results document's.
+    pub fn rows(&self) -> Vec<(&'static str, String)> {
+        let rows: [(&'static str, String); 14] = [
             (
                 "runs",
                 format!(
@@ -308,7 +309,13 @@ impl fmt::Display for Summary {
                 ),
             ),
         ];
-        for (k, v) in &rows {
+        rows.into()
+    }
+}
+
+impl fmt::Display for Summary {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (k, v) in self.rows() {
             writeln!(f, "  {k:<16} {v}")?;
         }
         Ok(())

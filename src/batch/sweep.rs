@@ -28,6 +28,21 @@ pub struct GridPoint {
     pub tau0: f64,
 }
 
+impl GridPoint {
+    /// The grid point a run's settings make (the lean rounded as a sweep's grid rounds it).
+    pub fn of(settings: &crate::eval::RunSettings) -> GridPoint {
+        let c = &settings.config;
+        GridPoint {
+            strategy: settings.strategy,
+            drive: c.rig.drive,
+            mu_s: c.rig.mu_s,
+            mu_k: c.rig.mu_k,
+            lean_deg: round_sig(c.planner.lean_rad.to_degrees()),
+            tau0: c.rig.tau0_nm,
+        }
+    }
+}
+
 /// A drive's name in CSV rows and reports (`stiff`, `compliant`), as in the config file.
 pub fn drive_name(drive: Drive) -> &'static str {
     match drive {

@@ -12,6 +12,7 @@ mod merge_cmd;
 mod overrides;
 mod progress;
 mod replay_cmd;
+mod report_cmd;
 mod results_file;
 mod results_read;
 mod rig_cmd;
@@ -78,6 +79,8 @@ enum Command {
     Compare(compare_cmd::CompareArgs),
     /// Write a results file as CSV, one flat row per run.
     Export(export_cmd::ExportArgs),
+    /// Render the results document from committed results files (or check it is up to date).
+    Report(report_cmd::ReportArgs),
     /// Look at the physics rig on a world.
     #[command(subcommand)]
     Rig(rig_cmd::RigCommand),
@@ -154,6 +157,7 @@ fn run(cli: Cli) -> anyhow::Result<i32> {
         Command::Replay(args) => replay_cmd::run(args, &config, config_given),
         Command::Compare(args) => compare_cmd::run(args, &config),
         Command::Export(args) => export_cmd::run(args),
+        Command::Report(args) => report_cmd::run(args),
         Command::Config => {
             print!("{}", pullsense::config::DEFAULT_CONFIG_TOML);
             Ok(0)

@@ -31,6 +31,21 @@ impl Default for SuccessCriteria {
 }
 
 impl SuccessCriteria {
+    /// What these criteria change against `base`, in words (`pushing slide not judged`), or
+    /// the whole description when everything differs.
+    pub fn describe_against(&self, base: &SuccessCriteria) -> String {
+        let (mine, theirs) = (self.describe(), base.describe());
+        let changed: Vec<&str> = mine
+            .split(", ")
+            .filter(|part| !theirs.split(", ").any(|t| t == *part))
+            .collect();
+        if changed.is_empty() {
+            mine
+        } else {
+            changed.join(", ")
+        }
+    }
+
     /// The criteria in words: `complete, coverage >= 0.95, shape error <= 2 mm, false W3 <= 2%,
     /// pushing slide <= 1 mm` (a slide bound of a metre or more reads `pushing slide not judged`).
     pub fn describe(&self) -> String {

@@ -52,7 +52,11 @@ pub fn plot_title(
         rows.iter().map(|r| r.strategy.clone()).collect(),
         "",
     );
-    axis("mu_s", rows.iter().map(|r| r.mu_s.to_string()).collect(), "");
+    axis(
+        "mu_s",
+        rows.iter().map(|r| r.mu_s.to_string()).collect(),
+        "",
+    );
     let ratios: Vec<String> = rows
         .iter()
         .map(|r| {
@@ -65,7 +69,11 @@ pub fn plot_title(
         .filter(|s| s != "–")
         .collect();
     axis("mu_k/mu_s", ratios, "");
-    axis("tau0", rows.iter().map(|r| r.tau0.to_string()).collect(), " N·m");
+    axis(
+        "tau0",
+        rows.iter().map(|r| r.tau0.to_string()).collect(),
+        " N·m",
+    );
     axis(
         "lean",
         rows.iter()
@@ -234,7 +242,10 @@ pub(super) fn success_panel(
     // The key, beside the chart so that it covers no line.
     for (i, l) in lines.iter().enumerate() {
         let y = 24 + 20 * i as i32;
-        key.draw(&PathElement::new(vec![(4, y), (24, y)], l.colour.stroke_width(2)))?;
+        key.draw(&PathElement::new(
+            vec![(4, y), (24, y)],
+            l.colour.stroke_width(2),
+        ))?;
         key.draw(&Text::new(
             l.label.clone(),
             (30, y - 6),
