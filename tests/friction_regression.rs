@@ -13,7 +13,7 @@
 //!   naive inserting a quarter of the lid from `A0` and `linear`'s new block rule; 0.267 vs
 //!   1.000 on 2026-12-20, naive as the lean-holding surface follower).
 //!
-//! The trend, with the pushing twin (`Strategy::Pushing`, the surface follower pushing its tip
+//! The trend, with the pushing twin (`Strategy::PUSHING`, the surface follower pushing its tip
 //! ahead) on v-groove, round-bowl and fig17-pit at a 600 s simulated-time budget, measured on
 //! 2026-12-20 by this test (`-- --nocapture`):
 //! - at mu = 0 every twin run is complete and its mean coverage is within 0.05 of pulling's
@@ -98,7 +98,7 @@ fn mean_coverage(r: &[RunRecord]) -> f64 {
 #[test]
 fn pulling_succeeds_at_every_friction_setting() {
     let success = Config::default().success;
-    for (records, (mu_s, mu_k)) in runs(Strategy::Pulling, &FRICTION).iter().zip(FRICTION) {
+    for (records, (mu_s, mu_k)) in runs(Strategy::PULLING, &FRICTION).iter().zip(FRICTION) {
         for r in records {
             let m = &r.metrics;
             let what = format!(
@@ -140,9 +140,9 @@ const TWIN_SIM_S: f64 = 600.0;
 #[test]
 fn pushing_twin_matches_pulling_without_friction_and_falls_behind_with_it() {
     let settings = [(0.0, 0.0), FRICTION[3]];
-    let twin = runs_with(&twin_worlds(), Strategy::Pushing, &settings, TWIN_SIM_S);
-    let pulling = runs_with(&twin_worlds(), Strategy::Pulling, &settings, TWIN_SIM_S);
-    let naive = runs(Strategy::Naive, &[FRICTION[3]]);
+    let twin = runs_with(&twin_worlds(), Strategy::PUSHING, &settings, TWIN_SIM_S);
+    let pulling = runs_with(&twin_worlds(), Strategy::PULLING, &settings, TWIN_SIM_S);
+    let naive = runs(Strategy::NAIVE, &[FRICTION[3]]);
     for r in twin.iter().chain(&pulling).flatten() {
         println!(
             "{} {} at ({}, {}): {} coverage {:.3} jams {} slide {:.1} mm",
@@ -166,7 +166,7 @@ fn pushing_twin_matches_pulling_without_friction_and_falls_behind_with_it() {
     assert!(
         twin.iter()
             .flatten()
-            .all(|r| r.strategy == Strategy::Pushing)
+            .all(|r| r.strategy == Strategy::PUSHING)
     );
     let complete = |rs: &[RunRecord]| {
         rs.iter()

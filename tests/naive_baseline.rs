@@ -15,7 +15,7 @@ fn naive(world: &str, mu_s: f64, mu_k: f64) -> RunRecord {
     config.rig.mu_k = mu_k;
     let settings = RunSettings {
         backend: Backend::Physics,
-        strategy: Strategy::Naive,
+        strategy: Strategy::NAIVE,
         config,
         seed: 0,
     };

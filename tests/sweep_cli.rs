@@ -155,7 +155,7 @@ fn lean_and_drive_are_grid_axes_and_csv_columns() {
         assert!(map.contains(needle), "`{needle}` not in the jam map");
     }
     assert!(
-        !map.contains("naive"),
+        !map.contains("naive, stiff drive"),
         "the jam map shows pushing and pulling only"
     );
     let st = std::fs::read_to_string(&slip).unwrap();
@@ -268,8 +268,9 @@ fn a_sharded_resumed_lean_sweep_merges_to_the_one_machine_sweep() {
         ));
     }
     let whole = std::fs::read_to_string(&files[1]).unwrap();
-    assert_eq!(whole.lines().count(), 3);
-    std::fs::write(&files[1], whole.lines().next().unwrap().to_string() + "\n").unwrap();
+    assert_eq!(whole.lines().count(), 1 + 3, "the header and three records");
+    let kept: Vec<&str> = whole.lines().take(2).collect();
+    std::fs::write(&files[1], kept.join("\n") + "\n").unwrap();
     let o = sweep(
         &grid,
         &["--shard", "2/2", "--runs", s(&files[1]), "--resume"],
@@ -329,7 +330,7 @@ fn a_sharded_resumed_lean_sweep_merges_to_the_one_machine_sweep() {
     );
     refused(&o, &["merged.jsonl", "settings differ", "lean"]);
     let o = sweep(&other, &["--out", s(&one), "--resume"]);
-    refused(&o, &["one.runs.jsonl", "line 1", "settings differ"]);
+    refused(&o, &["one.runs.jsonl", "line 2", "settings differ"]);
 }
 
 #[test]

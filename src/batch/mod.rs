@@ -39,7 +39,7 @@ pub use results::{
     Provenance, ResultsHeader, ResultsKind, ResultsText, SCHEMA_VERSION, header_line,
     parse_results, record_line, results_text,
 };
-pub use runner::run_batch;
+pub use runner::{run_all, run_batch};
 pub use shard::{Shard, SlurmArrayEnv};
 pub use spec::{RandomSpec, random_worlds};
 pub use stats::{percentile, round_sig, wilson_interval};

@@ -34,3 +34,16 @@ pub fn run_batch(
     });
     Ok(())
 }
+
+/// Every job's record, in index order: [`run_batch`] on `threads` workers (0 = all cores),
+/// collected. The records do not depend on `threads` (wall time aside).
+pub fn run_all(jobs: &[BatchJob], threads: usize) -> Result<Vec<BatchRecord>, String> {
+    let out = std::sync::Mutex::new(Vec::with_capacity(jobs.len()));
+    run_batch(jobs, threads, &|_| false, &|r| {
+        out.lock().unwrap_or_else(|p| p.into_inner()).push(r)
+    })
+    .map_err(|e| format!("starting {threads} worker threads: {e}"))?;
+    let mut records = out.into_inner().unwrap_or_else(|p| p.into_inner());
+    records.sort_by_key(|r| r.index);
+    Ok(records)
+}

@@ -82,7 +82,7 @@ pub struct SweepArgs {
 
 pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
     let grid = grid(&args.grid, config)?;
-    if args.jam_map.is_some() && grid.points.iter().all(|g| g.strategy == Strategy::Naive) {
+    if args.jam_map.is_some() && grid.points.iter().all(|g| g.strategy == Strategy::NAIVE) {
         return Err(bad(
             "command line: --jam-map: the grid has no pushing or pulling strategy",
         ));

@@ -4,8 +4,10 @@
 mod metrics;
 mod record;
 mod run;
+mod strategy;
 
 pub use crate::planner::{PrimitiveTime, Reason};
 pub use metrics::{Metrics, score};
 pub use record::{RECORD_DIGITS, RunRecord, RunStatus, round_json_floats, round_to_record};
-pub use run::{Backend, RunOutput, RunSettings, Strategy, run_world, run_world_recorded};
+pub use run::{Backend, RunOutput, RunSettings, run_world, run_world_recorded};
+pub use strategy::{Strategy, register, registered};

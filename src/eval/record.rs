@@ -1,7 +1,8 @@
 //! The run record: one line of `--json` output and of batch files (field names are a promise).
 
 use super::Metrics;
-use super::run::{Backend, Strategy};
+use super::Strategy;
+use super::run::Backend;
 use crate::config::SuccessCriteria;
 use crate::planner::{CaseCounts, FoundBy, PrimitiveTime, Reason};
 use serde::{Deserialize, Serialize};
@@ -53,7 +54,7 @@ pub struct RunRecord {
     pub world: String,
     /// `ideal` or `physics`.
     pub backend: Backend,
-    /// `pulling` or `naive`.
+    /// The strategy's registered name (`pulling`, `pushing`, `naive`, or a user's).
     pub strategy: Strategy,
     /// Seed (sensor noise).
     pub seed: u64,
@@ -109,7 +110,7 @@ pub struct RunRecord {
     /// Every primitive motion, rotation-freedom probes included.
     #[serde(default)]
     pub primitives: u64,
-    /// Primitive motions that ran out of `rig.primitive_timeout_s` (0 for the naive baseline).
+    /// Primitive motions that ran out of `rig.primitive_timeout_s` (counted by the bench).
     #[serde(default)]
     pub primitive_timeouts: u64,
     /// How often each tracing case occurred (`"1"`, `"2-1"`, `"2-2"`, `"2-3"`, `"3"`, `"4"`).
@@ -118,7 +119,7 @@ pub struct RunRecord {
     /// Which pass family entered, or which fallback rescued, how many areas.
     #[serde(default)]
     pub found_by: FoundBy,
-    /// Simulated time spent in each kind of primitive (0 for the naive baseline).
+    /// Simulated time spent in each kind of primitive (measured by the bench).
     #[serde(default)]
     pub time_by_primitive: PrimitiveTime,
     /// Simulated time, seconds.

@@ -1,11 +1,11 @@
 //! One run: build the backend, explore, score, and fill the record.
 
+use super::Strategy;
 use super::{Metrics, Reason, RunRecord, RunStatus, score};
 use crate::config::Config;
 use crate::ideal::IdealProbe;
 use crate::oracle::{Touchability, touchability};
-use crate::planner::naive::{NaiveSettings, explore_naive};
-use crate::planner::{Exploration, PlannerConfig, Status, TracingLaw, explore};
+use crate::planner::{CountingProbe, Exploration, Setup, Status};
 use crate::probe::{ArmGeometry, Probe, Sensors};
 use crate::replay::{RecordConfig, Recorder, Recording, Tape, watch_rig};
 use crate::sim::Rig;
@@ -50,54 +50,6 @@ impl std::str::FromStr for Backend {
             "ideal" => Ok(Backend::Ideal),
             "physics" => Ok(Backend::Physics),
             _ => Err(format!("unknown backend `{s}` (expected ideal or physics)")),
-        }
-    }
-}
-
-/// Which planner drives the probe.
-#[derive(
-    Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, Default,
-)]
-#[serde(rename_all = "lowercase")]
-pub enum Strategy {
-    /// The pulling-motion algorithm of Kaneko & Tsuji.
-    #[default]
-    Pulling,
-    /// The pulling planner's twin with the mirrored tracing law (the tip leads, no Case 3 stop):
-    /// the controlled experiment against `Pulling`.
-    Pushing,
-    /// The pushing baseline of the paper's Fig. 2(a): insert a quarter of the lid from one end,
-    /// trace both ways.
-    Naive,
-}
-
-impl Strategy {
-    /// The name in records.
-    pub fn name(self) -> &'static str {
-        match self {
-            Strategy::Pulling => "pulling",
-            Strategy::Pushing => "pushing",
-            Strategy::Naive => "naive",
-        }
-    }
-}
-
-impl std::fmt::Display for Strategy {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl std::str::FromStr for Strategy {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
-        match s {
-            "pulling" => Ok(Strategy::Pulling),
-            "pushing" => Ok(Strategy::Pushing),
-            "naive" => Ok(Strategy::Naive),
-            _ => Err(format!(
-                "unknown strategy `{s}` (expected pulling, pushing or naive)"
-            )),
         }
     }
 }
@@ -209,22 +161,47 @@ fn run(
         wall_time_s: 0.0,
     };
     let lids: Vec<_> = world.lids().iter().map(|&l| world.lid_points(l)).collect();
-    let with_law = |law| PlannerConfig {
-        tracing_law: law,
-        ..cfg.planner.clone()
+    let Some(planner) = settings.strategy.planner() else {
+        record.error = Some(format!(
+            "strategy `{}` is not registered in this process (registered: {})",
+            settings.strategy,
+            super::registered()
+                .iter()
+                .map(|s| s.name())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+        record.reason = Some(Reason::UnknownStrategy);
+        record.wall_time_s = t0.elapsed().as_secs_f64();
+        let out = RunOutput {
+            record: record.rounded(),
+            exploration: None,
+            touch: None,
+        };
+        return (out, None);
     };
-    let strategy = |probe: &mut dyn Probe| match settings.strategy {
-        Strategy::Pulling => explore(probe, &lids, world.eps(), &with_law(TracingLaw::Pulling)),
-        Strategy::Pushing => explore(probe, &lids, world.eps(), &with_law(TracingLaw::Pushing)),
-        Strategy::Naive => explore_naive(
-            probe,
-            &lids,
-            &NaiveSettings {
-                eps: world.eps(),
-                approach_clearance_m: cfg.planner.approach_clearance_m,
-                lean_rad: cfg.planner.lean_rad,
-            },
-        ),
+    // The bench counts every primitive itself, whatever the strategy reports.
+    let strategy = |probe: &mut dyn Probe| {
+        let setup = Setup {
+            lids: &lids,
+            eps: world.eps(),
+            arm: *probe.arm(),
+            config: &cfg.planner,
+            seed: settings.seed,
+        };
+        let mut meter = CountingProbe::new(probe);
+        let mut exp = planner.explore(&mut meter, &setup);
+        let (counts, time, postures) = (meter.counts, meter.time, meter.postures);
+        exp.counters.insertions = counts.insertions;
+        exp.counters.swings = counts.swings;
+        exp.counters.traces = counts.traces;
+        exp.counters.primitives = counts.primitives;
+        exp.counters.timeouts = counts.timeouts;
+        exp.time = time;
+        if exp.postures.is_empty() {
+            exp.postures = postures;
+        }
+        exp
     };
     let plan = |probe: &mut dyn Probe| match tape {
         Some(tape) => strategy(&mut Recorder::new(probe, tape.clone())),

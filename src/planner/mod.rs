@@ -3,7 +3,8 @@
 //!
 //! This module depends on [`crate::geometry`] and [`crate::probe`] only: it never sees a world,
 //! the oracle or the simulation (`tests/layering.rs` checks the imports). [`explore`] is the
-//! loop, as a folder of parts; [`naive`] the pushing baseline; [`exploration`] what both
+//! loop, as a folder of parts; [`naive`] the pushing baseline; [`strategy`] the [`Planner`] trait
+//! every strategy implements (the three built-ins and a user's); [`exploration`] what both
 //! return; [`config`] every parameter and the named rules. The rest are the paper's pure pieces,
 //! each a direct reading of a definition or theorem (and one rule of ours, [`known`]):
 //! - [`area`]: unknown-area records `(A, B, posture1, posture2)`, the orientation rule (`V`), the
@@ -18,6 +19,7 @@
 
 pub mod area;
 pub mod config;
+mod counted;
 pub mod exploration;
 pub mod explore;
 pub mod follower;
@@ -26,10 +28,13 @@ pub mod naive;
 pub mod primitive_time;
 pub mod reason;
 pub mod regions;
+pub mod strategy;
 pub mod tracing;
 
 pub use config::{AreaOrder, Fallback, PassFamily, PlannerConfig, TracingLaw};
+pub use counted::CountingProbe;
 pub use exploration::{Case, CaseCounts, Exploration, FoundBy, PlannerCounters, Status};
 pub use explore::explore;
 pub use primitive_time::PrimitiveTime;
 pub use reason::Reason;
+pub use strategy::{NaivePlanner, Planner, PullingPlanner, PushingPlanner, Setup};

@@ -34,11 +34,14 @@ pub enum Reason {
     RigError,
     /// The run panicked (a bug; `error` holds the message).
     Panic,
+    /// The strategy is not registered in this process (`error` names it and the registered
+    /// ones).
+    UnknownStrategy,
 }
 
 impl Reason {
     /// Every reason, in report order.
-    pub const ALL: [Reason; 10] = [
+    pub const ALL: [Reason; 11] = [
         Reason::ApproachUnreachable,
         Reason::PrimitiveTimeout,
         Reason::MotionBlocked,
@@ -49,6 +52,7 @@ impl Reason {
         Reason::Diverged,
         Reason::RigError,
         Reason::Panic,
+        Reason::UnknownStrategy,
     ];
 
     /// The name in records.
@@ -64,6 +68,7 @@ impl Reason {
             Reason::Diverged => "diverged",
             Reason::RigError => "rig-error",
             Reason::Panic => "panic",
+            Reason::UnknownStrategy => "unknown-strategy",
         }
     }
 }

@@ -13,7 +13,6 @@
 mod accept;
 mod bisection;
 mod cases;
-mod counted;
 mod entry;
 mod evidence;
 mod fallbacks;
@@ -25,6 +24,7 @@ mod trace;
 
 use super::area::{Area, Posture};
 use super::config::{AreaOrder, Fallback, PlannerConfig};
+use super::counted::CountingProbe;
 use super::exploration::{Exploration, FoundBy};
 use super::known;
 use super::reason::Reason;
@@ -33,14 +33,13 @@ use crate::geometry::{Segment, Vec2};
 use crate::probe::Probe;
 use accept::Scale;
 use bisection::Search;
-use counted::Counted;
 use evidence::Evidence;
 use fallbacks::Rescue;
 use passes::{Entry, LineContext};
 
 /// The state of one exploration.
 pub(super) struct Run<'a> {
-    probe: Counted<'a>,
+    probe: CountingProbe<'a>,
     cfg: PlannerConfig,
     scale: Scale,
     out: Exploration,
@@ -66,7 +65,7 @@ pub fn explore(
     out.found_by = FoundBy::zero(&cfg.passes, &cfg.fallbacks);
     let radius = probe.arm().probe_radius_m;
     let mut run = Run {
-        probe: Counted::new(probe),
+        probe: CountingProbe::new(probe),
         cfg: cfg.clone(),
         scale: Scale::new(cfg, eps, radius),
         out,

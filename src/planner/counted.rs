@@ -1,16 +1,19 @@
-//! The probe as the loop drives it: every primitive is counted here, in one place (what the
-//! primitive budget and the counters read), and the posture after each motion is kept.
+//! A probe that counts what passes through it: every primitive by kind, the simulated time each
+//! kind took, and the posture after each motion. The planner's loop reads its budget from one;
+//! the bench wraps every strategy's probe in one, so a record's counts never rest on what a
+//! planner says of itself.
 
-use super::super::exploration::PlannerCounters;
-use super::super::primitive_time::PrimitiveTime;
+use super::exploration::PlannerCounters;
+use super::primitive_time::PrimitiveTime;
 use crate::geometry::Vec2;
 use crate::probe::{
     ArmGeometry, Insertion, MotionEnd, MotionOutcome, Probe, RotationFreedom, Sensors,
     TraceCommand, TraceControl, Turn,
 };
 
-/// A [`Probe`] that counts what passes through it.
-pub(super) struct Counted<'a> {
+/// A [`Probe`] that counts what passes through it (the counters it fills: insertions, swings,
+/// traces, primitives and timeouts).
+pub struct CountingProbe<'a> {
     inner: &'a mut dyn Probe,
     /// Insertions, swings, traces and every primitive (rotation-freedom probes included).
     pub counts: PlannerCounters,
@@ -20,9 +23,10 @@ pub(super) struct Counted<'a> {
     pub postures: Vec<(Vec2, Vec2)>,
 }
 
-impl<'a> Counted<'a> {
-    pub fn new(inner: &'a mut dyn Probe) -> Counted<'a> {
-        Counted {
+impl<'a> CountingProbe<'a> {
+    /// Count what passes through to `inner`.
+    pub fn new(inner: &'a mut dyn Probe) -> CountingProbe<'a> {
+        CountingProbe {
             inner,
             counts: PlannerCounters::default(),
             time: PrimitiveTime::default(),
@@ -46,7 +50,7 @@ impl<'a> Counted<'a> {
     }
 }
 
-impl Probe for Counted<'_> {
+impl Probe for CountingProbe<'_> {
     fn arm(&self) -> &ArmGeometry {
         self.inner.arm()
     }
@@ -102,7 +106,7 @@ impl Probe for Counted<'_> {
     }
 }
 
-impl Counted<'_> {
+impl CountingProbe<'_> {
     /// One free motion of any kind, its time counted as free-move time.
     fn free(&mut self, motion: impl FnOnce(&mut dyn Probe) -> MotionOutcome) -> MotionOutcome {
         let t0 = self.now();
