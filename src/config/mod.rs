@@ -89,7 +89,7 @@ impl Config {
     /// Check every field against its rule; the message names the field.
     pub fn validate(&self) -> Result<(), String> {
         self.rig.validate()?;
-        // Measured (README, "Configuration envelope"): below this damping the arm rings at the
+        // Measured (docs/physics.md, "Configuration envelope"): below this damping the arm rings at the
         // end of a free move, approaches time out and runs spend their budget on re-approaches
         // (compliant kd 6 N·s/m: v-groove incomplete on a primitive timeout; kd 8: fig17-pit
         // incomplete on the primitive budget; kd 10: both complete).

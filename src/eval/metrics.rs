@@ -5,7 +5,7 @@ use crate::oracle::Touchability;
 use crate::planner::Exploration;
 use crate::world::World;
 
-/// What the planner's output is worth, by the definitions in the README.
+/// What the planner's output is worth (the definitions are in docs/schema.md).
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Metrics {
     /// Unknown contour length, metres.

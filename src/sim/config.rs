@@ -296,7 +296,7 @@ impl RigConfig {
         pos("slip_threshold_mps", self.slip_threshold_mps)?;
         pos("contact_hz", self.contact_hz)?;
         pos("contact_damping_ratio", self.contact_damping_ratio)?;
-        // Measured (README, "Configuration envelope"): at 3 ms and more the contacts get soft
+        // Measured (docs/physics.md, "Configuration envelope"): at 3 ms and more the contacts get soft
         // enough that the tip pushes and slides, moves time out and runs stall.
         if !(self.dt_s > 0.0 && self.dt_s <= MAX_DT_S) {
             return Err(format!(
