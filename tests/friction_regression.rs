@@ -1,32 +1,20 @@
 //! Friction regression: the pulling planner on the physics backend over a fixed set of worlds
 //! at four `(mu_s, mu_k)` settings, and the pushing baseline beside it.
 //!
-//! Thresholds come from measured values with a margin (measured on 2026-12-13 with
-//! `pullsense batch --worlds worlds/v-groove.toml worlds/round-bowl.toml worlds/sawtooth.toml
-//! worlds/fig17-pit.toml random:1@5 random:1@9 random:1@12 --mu-s S --mu-k K`):
-//! - every pulling run complete (measured: all 28);
-//! - coverage >= 0.95 (measured min 0.995, random-mixed-12 at (0.2, 0.2));
-//! - pushing slide <= 1 mm (measured max 0.43 mm) and no jam (measured 0);
-//! - shape error max <= 2 mm (measured max 1.19 mm);
-//! - the naive baseline at the highest friction covers less than half of what pulling covers
-//!   (measured mean coverage 0.04 vs 1.00 before issue 11; 0.310 vs 1.000 on 2026-12-16, with
-//!   naive inserting a quarter of the lid from `A0` and `linear`'s new block rule; 0.267 vs
-//!   1.000 on 2026-12-20, naive as the lean-holding surface follower).
+//! What it asserts, for the seven worlds `worlds/v-groove.toml worlds/round-bowl.toml
+//! worlds/sawtooth.toml worlds/fig17-pit.toml random:1@5 random:1@9 random:1@12` at each of the
+//! four settings (`-- --nocapture` prints the measured figures):
+//! - every pulling run complete, coverage >= 0.95, pushing slide <= 1 mm, no jam, shape error
+//!   max <= 0.5 mm, and the run a success by the default criteria;
+//! - the naive baseline at the highest friction covers less than half of what pulling covers.
 //!
 //! The trend, with the pushing twin (`Strategy::PUSHING`, the surface follower pushing its tip
-//! ahead) on v-groove, round-bowl and fig17-pit at a 600 s simulated-time budget, measured on
-//! 2026-12-20 by this test (`-- --nocapture`):
-//! - at mu = 0 every twin run is complete and its mean coverage is within 0.05 of pulling's
-//!   (measured 3 of 3, 0.999 vs 1.000), with few jams (measured 13 in the three runs);
-//! - at (1.0, 0.8) at most one of the three is complete (measured 1, v-groove), its mean
-//!   coverage is at least 0.1 below its own mu = 0 figure (measured 0.784, 0.215 below), and it
-//!   jams at least ten times as often (measured 1,055 jams, 81 times as many);
-//! - pulling at (1.0, 0.8) keeps mean coverage >= 0.95 (measured 1.000).
-//!
-//! Pulling's figures above did not move with issue 11's changes to the rig (28 of 28 complete,
-//! coverage min 0.995, shape error max 1.09 mm, pushing slide 0.00 mm, no jam).
-//! Re-measured on 2026-12-20: 28 of 28 complete, coverage min 0.994, shape error max 0.19 mm,
-//! pushing slide max 0.05 mm, no jam.
+//! ahead) on v-groove, round-bowl and fig17-pit at a 600 s simulated-time budget:
+//! - at mu = 0 every twin run is complete and its mean coverage is within 0.05 of pulling's,
+//!   with few jams;
+//! - at (1.0, 0.8) at most one of the three is complete, its mean coverage is at least 0.1 below
+//!   its own mu = 0 figure, and it jams at least ten times as often;
+//! - pulling at (1.0, 0.8) keeps mean coverage >= 0.95.
 
 mod common;
 
@@ -116,8 +104,8 @@ fn pulling_succeeds_at_every_friction_setting() {
             assert!(m.coverage >= 0.95, "{what}");
             assert!(r.pushing_slide_m <= 1e-3, "{what}");
             assert_eq!(r.jam_events, 0, "{what}");
-            // Sensed points are on the surface (the lateral offset): measured at most 0.38 mm
-            // here (random-mixed-9 at (1.0, 0.8)), against the 1 mm radius they sat off before.
+            // Sensed points are on the probe's surface (the contact's lateral offset), so they
+            // lie on the world's surface to well within the 1 mm probe radius.
             assert!(m.shape_error_max_m <= 5e-4, "{what}");
             assert!(r.succeeded(&success), "{what}");
         }

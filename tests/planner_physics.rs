@@ -256,14 +256,10 @@ fn a_felt_touch_is_recorded_where_its_blocked_turn_sensed_the_surface() {
 
 #[test]
 fn a_joint_left_under_a_lip_at_a_lid_end_gets_clear_through_the_lids_column() {
-    // random-mixed-50145: a ledge runs out under the lid from its right end. The first trace
-    // leaves the end joint just past the lid's end, below the ledge, where retracting along the
-    // probe, rising and backing off all meet the ledge's underside; every pass after it failed
-    // to start, the misses of the rest decided W3, and the run claimed half the touchable
-    // contour W3 (coverage 0.504; random-mixed-60004 ended approach-unreachable with coverage 0
-    // the same way). Moved along the lid into the column first, the joint gets out from under
-    // the ledge (each such move here ends on a touch, but the free moves after it start from
-    // where it took the joint, and they arrive).
+    // A world whose ledge runs out under the lid from its right end: a trace can leave the end
+    // joint just past the lid's end, below the ledge, where retracting along the probe, rising
+    // and backing off all meet the ledge's underside. Moved along the lid into the lid's column
+    // first, the joint gets out from under the ledge and the passes after it can start.
     let out = physics_world(&development_world(50145));
     let c = out.exploration.as_ref().expect("explored").counters;
     assert!(c.column_rungs > 0, "{c:?}");

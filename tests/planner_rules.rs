@@ -26,7 +26,7 @@ fn false_w3_frac(o: &RunOutput) -> f64 {
     m.false_w3_m / m.touchable_length_m
 }
 
-/// random-mixed-100025: a narrow shaft whose walls run straight down from the lid's ends.
+/// A narrow shaft whose walls run straight down from the lid's ends.
 fn shaft() -> World {
     common::world_of(&[
         [-0.146766, -0.01626],
@@ -59,9 +59,9 @@ fn wall_hug_traces_a_wall_the_probe_lies_along() {
 
 #[test]
 fn a_lid_end_is_never_a_new_point() {
-    // random-mixed-100571: a pit whose right lip overhangs it. A pass aimed at the bottom corner
-    // from the lid's end met that end (a known point); taken as new, the trace from it left the
-    // pit over the lip and an area spanning the right wall was claimed W3 (162 mm false).
+    // A pit whose right lip overhangs it: a pass aimed at the bottom corner from the lid's end
+    // can meet that end (a known point); were it taken as new, the trace from it would leave
+    // the pit over the lip and an area spanning the right wall would be claimed W3.
     let w = common::world_of(&[
         [-0.097648, 0.0],
         [0.0, 0.0],
@@ -102,10 +102,10 @@ fn a_lid_end_is_never_a_new_point() {
 
 #[test]
 fn the_end_joint_stays_in_the_lids_column_and_a_pass_that_never_started_is_no_evidence() {
-    // random-mixed-100405: a wide pit with an undercut pocket under its left lip. A trace along
-    // the floor drove the joint in under the lip, where no free move brought the probe back out;
-    // every later pass then reported the probe's side lying on the floor, and those counted as
-    // evidence for two W3 verdicts (coverage 0.50). Now the trace stops at the column's edge.
+    // A wide pit with an undercut pocket under its left lip: a trace along the floor could
+    // drive the joint in under the lip, where no free move brings the probe back out, and
+    // passes that never started would count as evidence for W3. The trace stops at the edge of
+    // the lid's column instead.
     let w = common::world_of(&[
         [-0.081538, 0.0],
         [0.0, 0.0],
@@ -181,12 +181,9 @@ fn the_end_joint_stays_in_the_lids_column_and_a_pass_that_never_started_is_no_ev
 
 #[test]
 fn graze_lines_reach_past_a_corner_into_a_pocket() {
-    // random-mixed-100088. Found on random-mixed-100019 (a slot bent to a blind end), which since
-    // the rule that measures the chord's slack across the chord is entered by other lines; then
-    // shown on random-mixed-100519 (a pit with overhanging lips), which since the get-clear
-    // ladder's column rung is reached without them too. Here a stretch behind a corner is
-    // still reached only by the lines that graze it from inside a lid end (measured without
-    // them: 2.5% false W3, against 0.8% with them).
+    // A development world (mixed, seed 100088) with a stretch behind a corner that only the
+    // lines grazing it from inside a lid end reach: without them the run claims more than 2%
+    // of the touchable contour as never touchable.
     let w = pullsense::batch::random_worlds(pullsense::batch::RandomSpec {
         count: 1,
         family: pullsense::world::Family::Mixed,
@@ -207,7 +204,7 @@ fn graze_lines_reach_past_a_corner_into_a_pocket() {
     );
 }
 
-/// random-mixed-100555: a bowl whose walls rise almost vertically to the lid's ends.
+/// A bowl whose walls rise almost vertically to the lid's ends.
 fn steep_bowl() -> World {
     common::world_of(&[
         [-0.09022, -0.009828],
