@@ -14,7 +14,8 @@
 mod raster;
 
 use pullsense::batch::{
-    BatchJob, CompareConfig, RandomSpec, Summary, compare, random_worlds, results_text, run_all,
+    BatchJob, BatchTag, CompareConfig, Provenance, RandomSpec, ResultsHeader, ResultsKind, Shard,
+    Summary, compare, random_worlds, results_text, run_all,
 };
 use pullsense::config::Config;
 use pullsense::eval::{Backend, RunSettings, Strategy, register};
@@ -42,14 +43,18 @@ fn main() -> Result<(), String> {
             .collect();
     let config = Config::default();
     let mut by_strategy = Vec::new();
-    for strategy in [raster, Strategy::PULLING] {
-        let settings = RunSettings {
+    let grid: Vec<RunSettings> = [raster, Strategy::PULLING]
+        .into_iter()
+        .map(|strategy| RunSettings {
             backend,
             strategy,
             config: config.clone(),
             seed: 0,
-        };
-        let jobs = BatchJob::for_worlds(worlds.iter().cloned(), &settings);
+        })
+        .collect();
+    for settings in &grid {
+        let strategy = settings.strategy;
+        let jobs = BatchJob::for_worlds(worlds.iter().cloned(), settings);
         let t0 = std::time::Instant::now();
         let records = run_all(&jobs, threads)?;
         let runs: Vec<_> = records.iter().map(|r| r.run.clone()).collect();
@@ -62,13 +67,29 @@ fn main() -> Result<(), String> {
         by_strategy.push(records);
     }
     if let Some(path) = arg(&args, "--out") {
-        let mut all = by_strategy[0].clone();
-        let n = all.len() as u64;
-        all.extend(by_strategy[1].iter().cloned().map(|mut r| {
-            r.index += n;
-            r
-        }));
-        std::fs::write(&path, results_text(None, &all)).map_err(|e| format!("{path}: {e}"))?;
+        // One results file of the two strategies over the same worlds, with its header.
+        let jobs = BatchJob::for_grid(&grid, &worlds);
+        let n = worlds.len() as u64;
+        let labels = vec!["raster".to_string(), "pulling".to_string()];
+        let how = Provenance::of_this_process(std::slice::from_ref(&spec), threads);
+        let header = ResultsHeader::of(ResultsKind::Sweep, &jobs, n, &labels, Shard::WHOLE, &how);
+        let tag = BatchTag::of(&jobs, Shard::WHOLE);
+        let all: Vec<_> = by_strategy
+            .iter()
+            .enumerate()
+            .flat_map(|(g, records)| {
+                records.iter().cloned().map(move |mut r| {
+                    r.index += g as u64 * n;
+                    r
+                })
+            })
+            .map(|mut r| {
+                r.batch = Some(tag.clone());
+                r
+            })
+            .collect();
+        std::fs::write(&path, results_text(Some(&header), &all))
+            .map_err(|e| format!("{path}: {e}"))?;
         println!("wrote {path}");
     }
     let c = compare(

@@ -48,7 +48,7 @@ pub fn variants(full: &PlannerConfig) -> Vec<Variant> {
 }
 
 /// One row of the ablation table.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct AblationRow {
     /// The variant's name.
     pub variant: String,

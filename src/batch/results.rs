@@ -102,24 +102,21 @@ fn cores() -> usize {
 
 impl ResultsHeader {
     /// The header of a file holding `shard` of `jobs` (the whole batch, laid out as
-    /// [`BatchJob::for_grid`] lays it: settings `g`'s run of world `w` at `g · worlds + w`).
+    /// [`BatchJob::for_grid`] lays it: settings `g`'s run of world `w` at `g · worlds + w`, each
+    /// settings over the same `worlds` worlds).
     pub fn of(
         kind: ResultsKind,
         jobs: &[BatchJob],
+        worlds: u64,
         labels: &[String],
         shard: Shard,
         how: &Provenance,
     ) -> ResultsHeader {
-        let mut settings: Vec<RunSettings> = Vec::new();
-        let mut worlds = 0u64;
-        for job in jobs {
-            if settings.last() != Some(&job.settings) {
-                settings.push(job.settings.clone());
-            }
-            if settings.len() == 1 {
-                worlds += 1;
-            }
-        }
+        let worlds = worlds.max(1);
+        let settings: Vec<RunSettings> = jobs
+            .chunks(worlds as usize)
+            .map(|c| c[0].settings.clone())
+            .collect();
         ResultsHeader {
             pullsense_results: SCHEMA_VERSION,
             pullsense_version: crate::build_info::VERSION.to_string(),
@@ -133,7 +130,7 @@ impl ResultsHeader {
             },
             kind,
             world_specs: how.world_specs.clone(),
-            worlds: worlds.max(1),
+            worlds,
             settings,
             labels: labels.to_vec(),
             shard,
@@ -331,6 +328,31 @@ mod tests {
         assert_eq!(back.header.as_ref(), Some(&h));
         assert_eq!(h.settings_of(1), Some(&RunSettings::default()));
         assert_eq!(h.settings_of(2), None);
+    }
+
+    #[test]
+    fn a_grid_with_a_repeated_point_keeps_one_settings_per_point() {
+        use crate::world::World;
+        use std::sync::Arc;
+        let w = Arc::new(
+            World::from_file(&crate::world::generate(1, crate::world::Family::Pits)).unwrap(),
+        );
+        let a = RunSettings::default();
+        let mut b = RunSettings::default();
+        b.config.rig.tau0_nm = 0.2;
+        // tau0 0.3, 0.3, 0.2 over two worlds: three grid points, the first two alike.
+        let grid = [a.clone(), a.clone(), b.clone()];
+        let jobs = BatchJob::for_grid(&grid, &[w.clone(), w]);
+        let how = Provenance {
+            command: vec![],
+            world_specs: vec![],
+            threads: 1,
+        };
+        let h = ResultsHeader::of(ResultsKind::Sweep, &jobs, 2, &[], Shard::WHOLE, &how);
+        assert_eq!(h.worlds, 2);
+        assert_eq!(h.settings, grid.to_vec());
+        assert_eq!(h.settings_of(5), Some(&b));
+        assert_eq!(h.settings_of(3), Some(&a));
     }
 
     #[test]

@@ -71,12 +71,13 @@ pub fn run(args: AblateArgs, config: &Config) -> anyhow::Result<i32> {
         existing: args.resume.existing(),
         kind: ResultsKind::Ablate,
         labels: &labels,
+        worlds: n,
         world_specs: &args.runs.worlds,
     })?;
     let rows = ablation_rows(&variants, n, &records, &config.success);
     let mut w = csv::Writer::from_writer(Vec::new());
     for r in &rows {
-        w.serialize(r)?;
+        w.serialize(pullsense::eval::with_record_digits(r))?;
     }
     write_text(
         &args.out,

@@ -53,6 +53,8 @@ pub struct Execution<'a> {
     pub kind: ResultsKind,
     /// A name per settings (the ablation's variants), for the header.
     pub labels: &'a [String],
+    /// Worlds per settings (the jobs are laid out as `BatchJob::for_grid` lays them).
+    pub worlds: u64,
     /// The world specs as given, for the header.
     pub world_specs: &'a [String],
 }
@@ -90,6 +92,7 @@ pub fn execute<'a>(run: impl Into<ShardExecution<'a>>) -> anyhow::Result<Vec<Bat
     let header = ResultsHeader::of(
         exec.kind,
         exec.jobs,
+        exec.worlds,
         exec.labels,
         shard,
         &Provenance::of_this_process(exec.world_specs, exec.threads),
@@ -183,6 +186,7 @@ pub fn run(args: BatchArgs, config: &Config) -> anyhow::Result<i32> {
             existing,
             kind: ResultsKind::Batch,
             labels: &[],
+            worlds: jobs.len() as u64,
             world_specs: &args.runs.worlds,
         }
         .shard(shard),
@@ -206,14 +210,15 @@ pub fn run(args: BatchArgs, config: &Config) -> anyhow::Result<i32> {
     );
     print!("{summary}");
     println!("  (success: {})", config.success.describe());
+    let threads = if args.runs.threads == 0 {
+        rayon::current_num_threads()
+    } else {
+        args.runs.threads
+    };
     println!(
-        "  {:.1} s wall for this invocation on {} threads",
+        "  {:.1} s wall for this invocation on {threads} thread{}",
         t0.elapsed().as_secs_f64(),
-        if args.runs.threads == 0 {
-            rayon::current_num_threads()
-        } else {
-            args.runs.threads
-        }
+        if threads == 1 { "" } else { "s" }
     );
     if let Some(path) = &args.summary_json {
         write_summary_json(path, &summary, &config.success, &records)?;

@@ -190,6 +190,7 @@ pub fn run(args: CompareArgs, config: &Config) -> anyhow::Result<i32> {
         record["base"] = args.base.display().to_string().into();
         record["new"] = args.new.display().to_string().into();
         record["failed"] = c.failed().into();
+        pullsense::eval::round_json_floats(&mut record);
         write_text(path, &format!("{record}\n"))?;
     }
     Ok(if c.failed() { 1 } else { 0 })

@@ -90,8 +90,7 @@ pub fn run(args: MergeArgs, config: &Config) -> anyhow::Result<i32> {
         args.out.display()
     );
     print!("{}", Summary::of(&runs, &config.success));
-    report_failures(&merged);
-    Ok(0)
+    Ok(if report_failures(&merged) { 1 } else { 0 })
 }
 
 /// The merged file's header: every shard's header must be from one build and one batch (or

@@ -143,6 +143,18 @@ pub fn run(args: ReplayArgs, config: &Config, config_given: bool) -> anyhow::Res
             (settings, args.worlds.clone())
         }
     };
+    if settings.strategy.planner().is_none() {
+        return Err(bad(format!(
+            "{shown}: index {}: strategy `{}` is not registered in this pullsense (it knows {}); replay it from the program that registered it",
+            args.index,
+            settings.strategy,
+            pullsense::eval::registered()
+                .iter()
+                .map(|s| s.name())
+                .collect::<Vec<_>>()
+                .join(", ")
+        )));
+    }
     let world = find_world(&r.world, &specs)?;
     println!(
         "replaying {shown} index {}: {} [{} {}] seed {}, mu_s {} mu_k {} tau0 {}",

@@ -23,6 +23,20 @@ pub struct ReportArgs {
     check: bool,
 }
 
+/// `a/b/../c` as `a/c` (for messages).
+fn tidy(path: &Path) -> PathBuf {
+    let mut out = PathBuf::new();
+    for c in path.components() {
+        match c {
+            std::path::Component::ParentDir if out.file_name().is_some() => {
+                out.pop();
+            }
+            c => out.push(c),
+        }
+    }
+    out
+}
+
 fn read_text(path: &Path) -> anyhow::Result<String> {
     std::fs::read_to_string(path).map_err(|e| bad(format!("{}: cannot read: {e}", path.display())))
 }
@@ -64,8 +78,8 @@ pub fn run(args: ReportArgs) -> anyhow::Result<i32> {
         }
     }
     let out = render(&manifest, &data, &ledger).map_err(|e| bad(format!("{shown}: {e}")))?;
-    let doc = base.join(&manifest.output);
-    let figures = base.join(&manifest.figures);
+    let doc = tidy(&base.join(&manifest.output));
+    let figures = tidy(&base.join(&manifest.figures));
     let mut files: Vec<(PathBuf, &str)> = vec![(doc.clone(), out.markdown.as_str())];
     for (name, svg) in &out.figures {
         files.push((figures.join(name), svg.as_str()));

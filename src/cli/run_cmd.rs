@@ -69,6 +69,7 @@ pub fn run(args: RunArgs, config: &Config) -> anyhow::Result<i32> {
         let header = ResultsHeader::of(
             ResultsKind::Run,
             &jobs,
+            1,
             &[],
             Shard::WHOLE,
             &Provenance::of_this_process(&[spec], 1),
@@ -88,7 +89,13 @@ pub fn run(args: RunArgs, config: &Config) -> anyhow::Result<i32> {
     if let Some(path) = &args.html {
         write_page(path, &world, &out, recording.as_ref())?;
     }
-    Ok(if r.status == RunStatus::Error { 1 } else { 0 })
+    Ok(
+        if matches!(r.status, RunStatus::Error | RunStatus::Diverged) {
+            1
+        } else {
+            0
+        },
+    )
 }
 
 /// Write the replay page of a recorded run (a run that errored before exploring has none).
@@ -170,6 +177,9 @@ pub fn report(out: &RunOutput) {
             c.w3_verdicts
         );
         let named = |m: Vec<(&str, u64)>| {
+            if m.is_empty() {
+                return "none".to_string();
+            }
             m.iter()
                 .map(|(n, k)| format!("{n} {k}"))
                 .collect::<Vec<_>>()

@@ -152,6 +152,7 @@ pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
                 existing: args.resume.existing(),
                 kind: ResultsKind::Sweep,
                 labels: &[],
+                worlds: n,
                 world_specs: &args.worlds,
             }
             .shard(shard),

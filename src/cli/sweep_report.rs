@@ -25,7 +25,7 @@ pub struct Pictures {
 pub fn report(rows: &[SweepRow], out: &Path, pictures: &Pictures) -> anyhow::Result<()> {
     let mut w = csv::Writer::from_writer(Vec::new());
     for r in rows {
-        w.serialize(r)?;
+        w.serialize(pullsense::eval::with_record_digits(r))?;
     }
     let text = String::from_utf8(w.into_inner().context("writing CSV")?)?;
     write_text(out, &text)?;

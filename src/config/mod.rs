@@ -48,7 +48,7 @@ impl Config {
             file: origin.to_string(),
             message,
         };
-        let cfg: Config = toml::from_str(text).map_err(|e| {
+        let parse_error = |e: toml::de::Error| {
             let message = e.message().split_whitespace().collect::<Vec<_>>().join(" ");
             // The parser places an unknown key at its table; the key's own line is better.
             let unknown_key_line = message
@@ -64,7 +64,10 @@ impl Config {
                 "known-keys"
             } else if message.contains("missing field") {
                 "required-keys"
-            } else if message.contains("invalid type") || message.contains("invalid value") {
+            } else if message.contains("invalid type")
+                || message.contains("invalid value")
+                || message.contains("invalid length")
+            {
                 "field-type"
             } else {
                 "toml-syntax"
@@ -75,7 +78,27 @@ impl Config {
                 )),
                 _ => err(format!("line {line}: {message} [rule: {rule}]")),
             }
-        })?;
+        };
+        let cfg: Config = match toml::from_str(text) {
+            Ok(c) => c,
+            // A table given in part (`[rig.compliant]` with one gain of the two): every field
+            // left out keeps the default's value, so lay the file over the default and read again.
+            Err(e) if e.message().contains("missing field") => {
+                let mine: toml::Table = toml::from_str(text).map_err(parse_error)?;
+                let mut merged =
+                    toml::Table::try_from(Config::default()).expect("the default serialises");
+                overlay(&mut merged, mine);
+                toml::Value::Table(merged)
+                    .try_into()
+                    .map_err(|e: toml::de::Error| {
+                        err(format!(
+                            "{} [rule: field-type]",
+                            e.message().split_whitespace().collect::<Vec<_>>().join(" ")
+                        ))
+                    })?
+            }
+            Err(e) => return Err(parse_error(e)),
+        };
         cfg.validate()
             .map_err(|m| match field_of(&m).and_then(|f| field_line(text, f)) {
                 Some(line) => err(format!("line {line}: {m}")),
@@ -126,6 +149,18 @@ impl Config {
             ));
         }
         Ok(())
+    }
+}
+
+/// `top` with every value of `over` laid on it, tables merged key by key.
+fn overlay(top: &mut toml::Table, over: toml::Table) {
+    for (k, v) in over {
+        match (top.get_mut(&k), v) {
+            (Some(toml::Value::Table(a)), toml::Value::Table(b)) => overlay(a, b),
+            (_, v) => {
+                top.insert(k, v);
+            }
+        }
     }
 }
 
@@ -260,6 +295,25 @@ mod tests {
     }
 
     #[test]
+    fn a_table_given_in_part_keeps_the_defaults_of_the_rest() {
+        let c = Config::from_toml_str("[rig.compliant]\nkd_ns_per_m = 12.0\n", "c.toml").unwrap();
+        assert_eq!(c.rig.compliant.kd_ns_per_m, 12.0);
+        assert_eq!(
+            c.rig.compliant.kp_n_per_m,
+            Config::default().rig.compliant.kp_n_per_m
+        );
+        assert_eq!(c.rig.stiff, Config::default().rig.stiff);
+        let e = Config::from_toml_str("[rig]\nlink_masses_kg = [1.0]\n", "c.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("c.toml: line 2: field `rig.link_masses_kg`")
+                && e.ends_with("[rule: field-type]"),
+            "{e}"
+        );
+    }
+
+    #[test]
     fn every_validation_message_names_a_field_and_a_rule() {
         let bad = [
             "[rig]\ndt_s = 0.5",
@@ -267,7 +321,6 @@ mod tests {
             "[rig]\ntau0_nm = 9.0",
             "[rig]\nsolver_iterations = 0",
             "[rig]\nmu_z = 0.1",
-            "[rig.stiff]\nkp_n_per_m = 1.0",
             "[rig]\nmu_s = \"high\"",
             "[rig\nmu_s = 0.1",
             "[rig]\nprobe_mass_kg = 0.0",

@@ -8,6 +8,8 @@ mod strategy;
 
 pub use crate::planner::{PrimitiveTime, Reason};
 pub use metrics::{Metrics, score};
-pub use record::{RECORD_DIGITS, RunRecord, RunStatus, round_json_floats, round_to_record};
+pub use record::{
+    RECORD_DIGITS, RunRecord, RunStatus, round_json_floats, round_to_record, with_record_digits,
+};
 pub use run::{Backend, RunOutput, RunSettings, run_world, run_world_recorded};
 pub use strategy::{Strategy, register, registered};

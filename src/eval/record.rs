@@ -168,6 +168,19 @@ pub fn round_json_floats(v: &mut serde_json::Value) {
     }
 }
 
+/// `v` with every float to [`RECORD_DIGITS`] significant digits (a CSV row, a summary), through
+/// its serde form; `v` itself when it does not round-trip.
+pub fn with_record_digits<T>(v: &T) -> T
+where
+    T: Serialize + serde::de::DeserializeOwned + Clone,
+{
+    let Ok(mut value) = serde_json::to_value(v) else {
+        return v.clone();
+    };
+    round_json_floats(&mut value);
+    serde_json::from_value(value).unwrap_or_else(|_| v.clone())
+}
+
 impl RunRecord {
     /// This record with every float to [`RECORD_DIGITS`] significant digits, as it is written
     /// (and read back: a rounded record survives the round trip unchanged).

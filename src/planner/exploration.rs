@@ -32,7 +32,8 @@ pub struct PlannerCounters {
     /// Every primitive motion, rotation-freedom probes included (what the budget counts).
     pub primitives: u64,
     /// Primitive motions that ran out of their simulated-time budget (`rig.primitive_timeout_s`,
-    /// ending `Timeout`): time spent waiting, not sensing. 0 for the naive baseline.
+    /// ending `Timeout`): time spent waiting, not sensing (the bench counts them for every
+    /// strategy).
     pub timeouts: u64,
     /// Infinite-loop escapes.
     pub escapes: u64,

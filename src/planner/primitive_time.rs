@@ -2,8 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
-/// Simulated seconds spent in each kind of primitive motion, as the exploration loop drove them
-/// (the naive baseline drives its probe directly and leaves these at 0).
+/// Simulated seconds spent in each kind of primitive motion (the bench measures them for every
+/// strategy through a `CountingProbe`).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct PrimitiveTime {
     /// Insertions along the probe axis (approach and preload).

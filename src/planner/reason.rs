@@ -5,8 +5,8 @@ use serde::{Deserialize, Serialize};
 
 /// Why a run stopped short of `complete` (record field `reason`, kebab-case names).
 ///
-/// The planner sets the first five from its own sensors and budgets; the naive baseline sets
-/// `end-not-reached`; the run harness (`eval`) sets the last three.
+/// The planner sets the first six from its own sensors and budgets; the naive baseline sets
+/// `end-not-reached`; the run harness (`eval`) sets the last four.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Reason {

@@ -60,7 +60,8 @@ pub struct Setup<'a> {
 /// }
 /// ```
 pub trait Planner: Send + Sync {
-    /// The strategy's name, in records and on the command line (`[a-z0-9-]`, unique).
+    /// The strategy's name, in records and on the command line (lowercase letters, digits, `-`
+    /// and `_`; unique).
     fn name(&self) -> &str;
     /// Explore through `probe`. A motion that fails is data (the outcome says how it ended);
     /// stop with [`Exploration::stop_short`] when the task cannot be finished.

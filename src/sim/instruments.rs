@@ -35,7 +35,7 @@ use serde::{Deserialize, Serialize};
 /// - `jam_phi_hist`, `jam_phi_sum_deg`: at the step each jam is counted, the angle `phi` between
 ///   the probe axis and the normal of the tip's contact (0° head-on, 90° lying along the
 ///   surface), in 5° bins from 0° to 90°, and the sum of those angles (their mean is the sum
-///   over `jam_events`; a jam with no tip contact, the side blocked, is in neither). The
+///   over the histogram's count; a jam with no tip contact, the side blocked, is in neither). The
 ///   quasi-static law says a pushed probe jams where `tan phi < mu`.
 /// - `max_penetration_m`: the deepest contact penetration seen (rapier's solver distance).
 /// - `sim_time_s`, `steps`: simulated time and physics steps.
