@@ -129,12 +129,17 @@ impl Ledger {
 }
 
 /// What is wrong with the document's datasets against the ledger: an evaluation range not
-/// recorded with the commit that ran it, or one evaluation range in two datasets.
+/// recorded with the commit that ran it, or one evaluation range on one backend in two datasets
+/// (the same worlds on the ideal and the physics backend are one measurement of two backends).
 /// `datasets` are `(file, header)`.
 pub fn ledger_problems(datasets: &[(&str, &ResultsHeader)], ledger: &Ledger) -> Vec<String> {
     let mut problems = Vec::new();
-    let mut seen: Vec<(&str, SeedRange)> = Vec::new();
+    let mut seen: Vec<(&str, SeedRange, Vec<crate::eval::Backend>)> = Vec::new();
     for &(file, header) in datasets {
+        let mut backends: Vec<crate::eval::Backend> =
+            header.settings.iter().map(|s| s.backend).collect();
+        backends.sort();
+        backends.dedup();
         for r in seed_ranges(header).iter().filter_map(evaluation_part) {
             if !ledger.records(&r, &header.git_commit) {
                 problems.push(format!(
@@ -160,13 +165,15 @@ pub fn ledger_problems(datasets: &[(&str, &ResultsHeader)], ledger: &Ledger) -> 
                     e.measured
                 ));
             }
-            if let Some((other, _)) = seen.iter().find(|(f, s)| *f != file && s.overlaps(&r)) {
+            if let Some((other, _, _)) = seen.iter().find(|(f, s, b)| {
+                *f != file && s.overlaps(&r) && b.iter().any(|x| backends.contains(x))
+            }) {
                 problems.push(format!(
                     "{file}: the evaluation range {} is also in {other} (each evaluation range appears in the results once) [rule: one-use-per-range]",
                     r.describe()
                 ));
             }
-            seen.push((file, r));
+            seen.push((file, r, backends.clone()));
         }
     }
     problems
@@ -187,7 +194,7 @@ mod tests {
             kind: crate::batch::ResultsKind::Batch,
             world_specs: specs.iter().map(|s| s.to_string()).collect(),
             worlds: 1,
-            settings: vec![],
+            settings: vec![crate::eval::RunSettings::default()],
             labels: vec![],
             shard: crate::batch::Shard::WHOLE,
             merged_shards: None,
@@ -228,6 +235,16 @@ mod tests {
         let b = header(&["random:100@28000400"], "abc123");
         let p = ledger_problems(&[("a", &a), ("b", &b)], &ledger);
         assert!(p.iter().any(|m| m.contains("also in a")), "{p:?}");
+        // The same worlds on the other backend are one measurement of two backends.
+        let mut ideal = b.clone();
+        ideal.settings = vec![crate::eval::RunSettings {
+            backend: crate::eval::Backend::Ideal,
+            ..Default::default()
+        }];
+        let mut physics = a.clone();
+        physics.settings = vec![crate::eval::RunSettings::default()];
+        let p = ledger_problems(&[("a", &physics), ("b", &ideal)], &ledger);
+        assert!(!p.iter().any(|m| m.contains("also in")), "{p:?}");
         // The same file in two sections is one dataset.
         assert!(ledger_problems(&[("a", &a), ("a", &a)], &ledger).is_empty());
         assert_eq!(thousands(28000999), "28,000,999");
