@@ -28,6 +28,7 @@ pub mod naive;
 pub mod primitive_time;
 pub mod reason;
 pub mod regions;
+mod stepper;
 pub mod strategy;
 pub mod tracing;
 
@@ -37,4 +38,5 @@ pub use exploration::{Case, CaseCounts, Exploration, FoundBy, PlannerCounters, S
 pub use explore::explore;
 pub use primitive_time::PrimitiveTime;
 pub use reason::Reason;
+pub use stepper::{Next, Stepper};
 pub use strategy::{NaivePlanner, Planner, PullingPlanner, PushingPlanner, Setup};

@@ -6,9 +6,11 @@
 //! the trait elsewhere, so a planner written against it cannot reach a world, the oracle or the
 //! simulation.
 
+mod command;
 mod kinematics;
 mod sensors;
 
+pub use command::{Command, Reply, TraceStop};
 pub use kinematics::{ArmGeometry, Kinematics};
 pub use sensors::{Face, Sensors, TactileContact};
 
@@ -90,7 +92,7 @@ pub enum TraceControl {
 
 /// A tracing command: move the end joint along `direction` at `speed_mps` while the end joint
 /// applies a constant torque of `torque_sign · tau0` (code convention, counter-clockwise positive).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TraceCommand {
     /// Unit direction of the end joint's motion.
     pub direction: Vec2,
@@ -102,7 +104,7 @@ pub struct TraceCommand {
 
 /// An insertion along the probe axis: how far it may go, and which stretch of that the caller
 /// knows to be clear of the surface (an approach the probe may fly fast).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Insertion {
     /// Largest end-joint travel, metres.
     pub max_m: f64,
