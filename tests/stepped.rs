@@ -54,7 +54,7 @@ fn a_dropped_stepper_ends_its_planner_quietly() {
     let cfg = Config::default();
     let ep = Episode::new(&w, Backend::Ideal, &cfg, 0).unwrap();
     let mut s = Stepper::start(Arc::new(PullingPlanner), &ep.setup(), ep.sensors());
-    assert!(matches!(s.next(), Next::Command(_)));
+    assert!(matches!(s.request(), Next::Command(_)));
     drop(s);
 }
 
@@ -102,7 +102,7 @@ fn the_pulling_planner_stepped_through_an_episode_covers_what_it_traced() {
     let mut s = Stepper::start(Arc::new(PullingPlanner), &ep.setup(), ep.sensors());
     let mut total = 0.0;
     let exp = loop {
-        match s.next() {
+        match s.request() {
             Next::Command(c) => {
                 let (reply, r) = ep.step(&c, &mut |x| s.sample(x));
                 total += r;

@@ -116,7 +116,7 @@ impl Stepper {
     ///
     /// # Panics
     /// If a command is still waiting for its reply, or the planner already finished.
-    pub fn next(&mut self) -> Next {
+    pub fn request(&mut self) -> Next {
         assert!(self.flying.is_none(), "reply to the last command first");
         assert!(!self.finished, "the planner has finished");
         let next = match self.rx.recv() {
@@ -157,7 +157,7 @@ impl Stepper {
     /// Drive the planner to its end on `probe`: what a direct run does, one primitive at a time.
     pub fn run(mut self, probe: &mut dyn Probe) -> Result<Exploration, String> {
         loop {
-            match self.next() {
+            match self.request() {
                 Next::Command(c) => {
                     let r = c.apply(probe, &mut |s| self.sample(s));
                     self.reply(r, probe.sensors());
