@@ -69,3 +69,18 @@ def read_results(path: str, with_config: bool = False) -> "pandas.DataFrame":  #
             df[c] = converted
     df.attrs["header"] = header
     return df
+
+
+def _register_gym() -> None:
+    """Make ``gymnasium.make("pullsense/TactileExplore-v0")`` work when Gymnasium is installed."""
+    try:
+        import gymnasium
+    except ImportError:
+        return
+    if "pullsense/TactileExplore-v0" not in gymnasium.registry:
+        gymnasium.register(
+            id="pullsense/TactileExplore-v0", entry_point="pullsense.gym:TactileExploreEnv"
+        )
+
+
+_register_gym()

@@ -115,3 +115,63 @@ def oracle(
 def default_config() -> dict[str, Any]: ...
 def version() -> tuple[str, str]:
     """The pullsense version and the git commit it was built from."""
+
+Action = Tuple[int, int, Sequence[float]]
+"""``(kind, stop, x)``: a kind code of ``EnvCore.kinds()``, a stop-rule code, four numbers."""
+
+class Reply:
+    """What one primitive returned, and the sensors after it (compares equal by value)."""
+    @property
+    def end(self) -> Optional[str]:
+        """How the motion ended (contact, limit, blocked, timeout, stopped); None for a
+        rotation-freedom answer."""
+    def to_dict(self) -> dict[str, Any]:
+        """``{"end", "travelled", "sensors"}``, or ``{"ccw_free", "cw_free", "blocked"}``."""
+
+class Driver:
+    """A registered planner driven one primitive at a time (made by ``EnvCore.drive``)."""
+    def act(self, reply: Optional[Reply] = None) -> Optional[Tuple[int, int, list[float]]]:
+        """Answer the last primitive and return the next action, or None when the planner has
+        returned."""
+    @property
+    def done(self) -> bool: ...
+    @property
+    def complete(self) -> Optional[bool]: ...
+
+StepOut = Tuple[bytes, float, Reply, int, float, float, float]
+
+class EnvCore:
+    """One episode: a world on a backend stepped one primitive per call (the environment's core)."""
+    def __init__(self, world: WorldArg, backend: str = "ideal", config: Config = None,
+                 seed: int = 0, max_contacts: int = 8, max_lids: int = 4) -> None: ...
+    def observe(self) -> bytes:
+        """The observation as packed native-endian float64s."""
+    def step(self, kind: int, stop: int, x: Sequence[float],
+             stop_fn: Union[None, Driver, Callable[[dict[str, Any]], bool]] = None) -> StepOut:
+        """Fly one primitive: (observation, reward m, reply, primitives, sim s, covered m, coverage)."""
+    def drive(self, strategy: Any) -> Driver:
+        """A registered strategy driven one primitive at a time from this episode's setup."""
+    def score(self, driver: Driver) -> Optional[dict[str, Any]]:
+        """The oracle's scores of a finished driver's exploration."""
+    def setup(self) -> dict[str, Any]:
+        """``lids``, ``eps`` and ``arm``: what a planner may know before it starts."""
+    @staticmethod
+    def kinds() -> list[str]: ...
+    @property
+    def primitives(self) -> int: ...
+    @property
+    def sim_time_s(self) -> float: ...
+    @property
+    def covered_m(self) -> float: ...
+    @property
+    def touchable_m(self) -> float: ...
+    @property
+    def coverage(self) -> float: ...
+    @property
+    def world(self) -> str: ...
+    @property
+    def layout(self) -> Tuple[int, int, int]: ...
+
+def time_actions(world: WorldArg, actions: Sequence[Action], backend: str = "ideal",
+                 config: Config = None, seed: int = 0) -> Tuple[float, float]:
+    """Seconds to fly ``actions`` on the bare backend probe and through an episode, from Rust."""

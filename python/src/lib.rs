@@ -4,6 +4,7 @@
 //! files read as flat tables. Errors are `pullsense.PullsenseError` with the command line's
 //! one-line message.
 
+mod env;
 mod probe;
 
 use probe::PyPlanner;
@@ -401,6 +402,9 @@ fn _pullsense(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("PullsenseError", m.py().get_type::<PullsenseError>())?;
     m.add_class::<PyWorld>()?;
     m.add_class::<probe::PyProbe>()?;
+    m.add_class::<env::EnvCore>()?;
+    m.add_class::<env::Driver>()?;
+    m.add_class::<env::PyReply>()?;
     for f in [
         wrap_pyfunction!(worlds, m)?,
         wrap_pyfunction!(register, m)?,
@@ -411,6 +415,7 @@ fn _pullsense(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(oracle, m)?,
         wrap_pyfunction!(default_config, m)?,
         wrap_pyfunction!(version, m)?,
+        wrap_pyfunction!(env::time_actions, m)?,
     ] {
         m.add_function(f)?;
     }

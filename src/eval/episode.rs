@@ -100,9 +100,9 @@ impl Episode {
                 if let Some(s) = &f.blocked {
                     sense(s, &mut gained);
                 }
+                sense(self.probe.sensors(), &mut gained);
             }
         }
-        sense(self.probe.sensors(), &mut gained);
         self.primitives += 1;
         self.sim_time_s = self.probe.sensors().time_s;
         (reply, gained)
