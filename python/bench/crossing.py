@@ -116,7 +116,7 @@ def main():
     warnings.simplefilter("ignore")
     print(f"pullsense {pullsense.version()[0]} ({pullsense.version()[1]}), {os.cpu_count()} cores")
     crossing(a.worlds, "ideal", a.repeat)
-    crossing(a.physics_worlds, "physics", 1)
+    crossing(a.physics_worlds, "physics", a.repeat)
     throughput(a.batch_worlds, "ideal", a.threads)
     throughput(a.physics_batch_worlds, "physics", a.threads)
 
