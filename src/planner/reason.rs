@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 
 /// Why a run stopped short of `complete` (record field `reason`, kebab-case names).
 ///
-/// The planner sets the first six from its own sensors and budgets; the naive baseline sets
+/// The planner sets the first seven from its own sensors and budgets; the naive baseline sets
 /// `end-not-reached`; the run harness (`eval`) sets the last four.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -20,6 +20,9 @@ pub enum Reason {
     /// Motions that should have decided an area stopped making progress without touching
     /// anything (the drive could not follow its set point), so the area was left unknown.
     MotionBlocked,
+    /// No motion was flown to decide an area (every line into it too shallow to fly, no
+    /// fallback moved), so nothing supports a `W3` verdict and the area was left unknown.
+    AreaUnflown,
     /// `max_sim_time_s` ran out with areas left.
     BudgetSimTime,
     /// `max_areas` areas of one lid were processed with areas left.
@@ -41,10 +44,11 @@ pub enum Reason {
 
 impl Reason {
     /// Every reason, in report order.
-    pub const ALL: [Reason; 11] = [
+    pub const ALL: [Reason; 12] = [
         Reason::ApproachUnreachable,
         Reason::PrimitiveTimeout,
         Reason::MotionBlocked,
+        Reason::AreaUnflown,
         Reason::BudgetSimTime,
         Reason::BudgetAreas,
         Reason::BudgetPrimitives,
@@ -61,6 +65,7 @@ impl Reason {
             Reason::ApproachUnreachable => "approach-unreachable",
             Reason::PrimitiveTimeout => "primitive-timeout",
             Reason::MotionBlocked => "motion-blocked",
+            Reason::AreaUnflown => "area-unflown",
             Reason::BudgetSimTime => "budget-sim-time",
             Reason::BudgetAreas => "budget-areas",
             Reason::BudgetPrimitives => "budget-primitives",

@@ -1,7 +1,8 @@
 //! The evidence rule: a `W3` verdict rests on motions that happened. The loop counts the pass
 //! lines and re-approaches it flies and how each failed as a motion (a free move that did not
 //! reach its posture, an insertion that timed out or was blocked touching nothing); an area
-//! whose decisive motions mostly failed is left unknown with the reason, never called `W3`.
+//! whose decisive motions mostly failed, or in which no motion was flown at all, is left unknown
+//! with the reason, never called `W3`.
 
 use super::super::reason::Reason;
 use crate::probe::MotionEnd;
@@ -49,14 +50,37 @@ impl Evidence {
         }
     }
 
-    /// `Some(reason)` when the motions do not support a verdict: more than half of them failed.
-    /// The reason is the commonest failure (the first kind among equals).
+    /// `Some(reason)` when the motions do not support a verdict: none was flown
+    /// (`area-unflown`), or more than half of them failed (the commonest failure, the first
+    /// kind among equals).
     pub fn lacking(&self) -> Option<Reason> {
+        if self.tries == 0 {
+            return Some(Reason::AreaUnflown);
+        }
         if self.failures() * 2 <= self.tries {
+            return None;
+        }
+        self.commonest_failure()
+    }
+
+    /// The commonest kind of failure recorded (the first kind among equals), if any failed.
+    pub fn commonest_failure(&self) -> Option<Reason> {
+        if self.failures() == 0 {
             return None;
         }
         let k = (0..3).rev().max_by_key(|&k| self.failed[k])?;
         Some(KINDS[k])
+    }
+
+    /// The commonest failure of the drive itself (a motion that timed out, or was blocked
+    /// touching nothing), if any: unlike a move that met the surface, it says nothing of where
+    /// the surface is.
+    pub fn drive_failure(&self) -> Option<Reason> {
+        match (self.failed[1], self.failed[2]) {
+            (0, 0) => None,
+            (t, b) if t >= b => Some(Reason::PrimitiveTimeout),
+            _ => Some(Reason::MotionBlocked),
+        }
     }
 }
 
@@ -79,8 +103,18 @@ mod tests {
     fn a_verdict_needs_most_motions_to_have_happened() {
         assert_eq!(
             tally(0, &[]).lacking(),
-            None,
-            "no line flown: nothing failed"
+            Some(Reason::AreaUnflown),
+            "no motion flown: nothing supports a verdict"
+        );
+        assert_eq!(tally(0, &[]).commonest_failure(), None);
+        assert_eq!(
+            tally(3, &[MotionEnd::Blocked]).commonest_failure(),
+            Some(Reason::MotionBlocked)
+        );
+        assert_eq!(tally(1, &[MotionEnd::Contact]).drive_failure(), None);
+        assert_eq!(
+            tally(1, &[MotionEnd::Contact, MotionEnd::Timeout]).drive_failure(),
+            Some(Reason::PrimitiveTimeout)
         );
         assert_eq!(tally(5, &[]).lacking(), None);
         assert_eq!(

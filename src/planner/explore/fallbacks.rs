@@ -4,6 +4,7 @@
 
 use super::super::area::{Area, Destination, Posture};
 use super::super::config::Fallback;
+use super::super::reason::Reason;
 use super::super::tracing::pulling_directions;
 use super::Run;
 use super::accept::Scale;
@@ -21,6 +22,9 @@ pub(super) enum Rescue {
     Done,
     /// Nothing: the next fallback, or the `W3` verdict.
     Nothing,
+    /// The motions that should have decided the area failed (or a budget ran out): it stays
+    /// unknown for this reason.
+    Undecided(Reason),
 }
 
 impl Run<'_> {

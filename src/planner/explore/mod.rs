@@ -180,12 +180,15 @@ impl Run<'_> {
             .or_else(|| self.budget_reason());
         match lacking {
             None => self.w3(area),
-            Some(reason) => {
-                self.out.unknown.push(*area);
-                self.out.counters.undecided += 1;
-                self.out.stop_short(reason);
-            }
+            Some(reason) => self.undecided(area, reason),
         }
+    }
+
+    /// Leave `area` unknown: nothing flown decides it, for `reason`.
+    fn undecided(&mut self, area: &Area, reason: Reason) {
+        self.out.unknown.push(*area);
+        self.out.counters.undecided += 1;
+        self.out.stop_short(reason);
     }
 
     /// Record `p` as a known point of the contour: in the planner's own (axis) contour, and in
@@ -251,10 +254,12 @@ impl Run<'_> {
         let Some(entry) = theorem1_entry(&area, lid) else {
             // One posture found both ends and `G` is a segment: unless the probe turns about
             // its tip to a second posture that enters the area, `Area(G) = 0` and there is no
-            // other way in (paper 4.2.1).
+            // other way in (paper 4.2.1). The verdict is geometry's when the turn was not tried
+            // or the probe met the surface turning; when the turn's motions failed it is none.
             match self.rotated_entry(&area, lid) {
-                Some(p) => self.enter_at(&area, lid, p, repeat, stack),
-                None => self.w3(&area),
+                Rescue::Entered(p) => self.enter_at(&area, lid, p, repeat, stack),
+                Rescue::Undecided(reason) => self.undecided(&area, reason),
+                Rescue::Done | Rescue::Nothing => self.w3(&area),
             }
             return;
         };
@@ -290,6 +295,10 @@ impl Run<'_> {
                             entered = Some(p);
                             break;
                         }
+                        Rescue::Undecided(reason) => {
+                            self.undecided(&area, reason);
+                            return;
+                        }
                     }
                 }
                 let Some(p) = entered else {
@@ -302,18 +311,17 @@ impl Run<'_> {
         self.enter_at(&area, lid, first, repeat, stack);
     }
 
-    /// `tip-rotation` where `Area(G) = 0` (when it is in use): the point its line found.
-    fn rotated_entry(&mut self, area: &Area, lid: Segment) -> Option<Posture> {
+    /// `tip-rotation` where `Area(G) = 0` (when it is in use): `Entered` with the point its
+    /// line found, `Undecided` when its motions failed, else `Nothing`.
+    fn rotated_entry(&mut self, area: &Area, lid: Segment) -> Rescue {
         if !self.cfg.uses(Fallback::TipRotation) {
-            return None;
+            return Rescue::Nothing;
         }
-        match self.tip_rotation(area, lid) {
-            Rescue::Entered(p) => {
-                self.out.found_by.fallback(Fallback::TipRotation);
-                Some(p)
-            }
-            Rescue::Done | Rescue::Nothing => None,
+        let r = self.tip_rotation(area, lid);
+        if matches!(r, Rescue::Entered(_)) {
+            self.out.found_by.fallback(Fallback::TipRotation);
         }
+        r
     }
 
     /// Go on from `first`, a new point of `area` (seen `repeat` times before): the escape on

@@ -107,6 +107,11 @@ impl Run<'_> {
         let now = self.probe.sensors().joint_pos;
         let cruise = (l + clear).max(height(now));
         let over = entry + up * (cruise - height(entry)).max(0.0);
+        if !(self.within_reach(over) && self.within_reach(entry)) {
+            // A probe lying nearly along the lid enters from far out along its axis: where the
+            // arm cannot reach, the posture cannot be approached this way (nothing is flown).
+            return Err(failed.unwrap_or(MotionEnd::Stopped));
+        }
         let mut moved = |end: MotionEnd| {
             if end != MotionEnd::Limit {
                 failed.get_or_insert(end);
@@ -256,5 +261,15 @@ mod tests {
         ] {
             assert!(r.windows(2).all(|w| w[0] != w[1]), "{r:?} repeats a rung");
         }
+    }
+}
+
+impl Run<'_> {
+    /// Whether the arm can put its end joint at `joint` (1 mm inside its reach either way).
+    pub(super) fn within_reach(&self, joint: Vec2) -> bool {
+        let arm = self.probe.arm();
+        let r = (joint - arm.base).norm();
+        let margin = 1e-3;
+        r <= arm.link1_m + arm.link2_m - margin && r >= (arm.link1_m - arm.link2_m).abs() + margin
     }
 }

@@ -3,6 +3,7 @@
 
 use super::super::area::{Area, Destination, Posture};
 use super::super::config::PassFamily;
+use super::super::reason::Reason;
 use super::super::regions::one_posture;
 use super::Run;
 use super::entry::PassOutcome;
@@ -18,14 +19,18 @@ impl Run<'_> {
     /// about its tip ([`Run::second_posture`]), and the Theorem 1 line of the `G` the two
     /// postures bound (or its stand-in when the lid misses `G ∩ V`), flown as a pass.
     /// `Entered` with the contact that line found between the ends; `Nothing` when no posture
-    /// found both ends, when the probe cannot turn (`Area(G) = 0`: the verdict stands), or when
-    /// the line finds nothing new.
+    /// found both ends, when the probe cannot turn (it met the surface turning: `Area(G) = 0`,
+    /// the verdict stands), or when the line finds nothing new or cannot be flown; `Undecided`
+    /// when the motions that should have turned the probe timed out or were blocked touching
+    /// nothing (or a budget ran out before it turned).
     pub(super) fn tip_rotation(&mut self, area: &Area, lid: Segment) -> Rescue {
         let Some(end) = one_posture(area, self.probe_m(), self.scale.eps) else {
             return Rescue::Nothing;
         };
-        let Some(q) = self.second_posture(area, lid, end) else {
-            return Rescue::Nothing;
+        let q = match self.second_posture(area, lid, end) {
+            Ok(Some(q)) => q,
+            Ok(None) => return Rescue::Nothing,
+            Err(reason) => return Rescue::Undecided(reason),
         };
         let rotated = match end {
             Destination::A => Area {
@@ -50,6 +55,8 @@ impl Run<'_> {
             aim: pass.aim,
             accept: Acceptance::BetweenEnds,
         };
+        // A line the arm cannot fly leaves the first posture's `Area(G) = 0` standing: that
+        // verdict rests on the posture flown, not on this line.
         match self.pass(lid, &line).0 {
             PassOutcome::Tip(p)
                 if self.scale.accepts(area, &line, p.contact)
@@ -64,11 +71,20 @@ impl Run<'_> {
     /// Turn the probe whose tip found `area`'s end `end` about that tip, the joint to the free
     /// side of the chord so its side lifts off the other end, through
     /// `trace.tip_rotation_turns_rad`: the posture at the widest turn whose tip landed on the
-    /// end again, touching nothing else. `None` when the probe could not turn at all (or not
-    /// get back on the end). The paper rotates until contact; here each step backs the tip off
-    /// `motion.reapproach_back_m`, moves the joint round the arc to the next turn and inserts
-    /// again, and the first step that meets anything, or whose tip lands elsewhere, ends it.
-    fn second_posture(&mut self, area: &Area, lid: Segment, end: Destination) -> Option<Posture> {
+    /// end again, touching nothing else. `Ok(None)` when the probe could not turn at all (or
+    /// not get back on the end) because it met the surface; `Err(reason)` when the motions that
+    /// should have turned it failed as motions (timed out or blocked touching nothing) or a
+    /// budget ran out before it turned. The paper rotates until contact; here each
+    /// step backs the tip off `motion.reapproach_back_m`, moves the joint round the arc to the
+    /// next turn and inserts again, and the first step that meets anything, or whose tip lands
+    /// elsewhere, ends it.
+    fn second_posture(
+        &mut self,
+        area: &Area,
+        lid: Segment,
+        end: Destination,
+    ) -> Result<Option<Posture>, Reason> {
+        let before = self.evidence;
         let l = self.probe_m();
         let p = self.end_posture(area, end);
         let t0 = (p.contact - p.joint).normalize();
@@ -77,18 +93,37 @@ impl Run<'_> {
         // other end on the way in (a round probe passes it within its radius), along the line
         // of the first turn.
         let turns = self.cfg.trace.tip_rotation_turns_rad.clone();
+        let back = self.cfg.motion.reapproach_back_m;
         let mut entered = None;
         for turn in std::iter::once(0.0).chain(turns.first().copied()) {
             let line = if turn == 0.0 { Line::Own } else { Line::Turned };
             let t = turned(t0, side * turn);
+            // A turned posture the arm cannot take is no turn to try.
+            if turn != 0.0 && !self.within_reach(p.contact - t * (l + back)) {
+                continue;
+            }
             if let Some(q) = self.reapproach(lid, p, t, line, Touch::MustHold) {
                 entered = Some((q, turn));
                 break;
             }
         }
-        let (mut second, first) = entered?;
-        let back = self.cfg.motion.reapproach_back_m;
         let tol = self.cfg.motion.reapproach_tol_eps * self.scale.eps;
+        // Whether the probe rests against the surface anywhere but on the end it turns about.
+        let elsewhere = |s: &Sensors| {
+            s.contacts
+                .iter()
+                .any(|c| c.face != Face::Tip || (s.contact_point(c) - p.contact).norm() >= tol)
+        };
+        let Some((mut second, first)) = entered else {
+            // Met the surface getting back on the end: it cannot turn there.
+            if elsewhere(self.probe.sensors()) {
+                return Ok(None);
+            }
+            return match self.evidence.since(&before).drive_failure() {
+                Some(reason) => Err(reason),
+                None => Ok(None),
+            };
+        };
         // A pose: end-joint position and probe angle.
         let at = |turn: f64| {
             let t = turned(t0, side * turn);
@@ -103,15 +138,28 @@ impl Run<'_> {
         // stopped on the way to the next, `Some(Some(pose))` inserted from `pose` and landed
         // elsewhere.
         let mut failed = None;
+        // Why no turn was made, when it was a failed motion or a budget, not the surface.
+        let mut not_turned: Option<Reason> = None;
         for turn in turns.into_iter().filter(|&t| t > first) {
             if self.over_budget() {
+                not_turned = self.budget_reason();
                 break;
             }
             let from = at(turn);
+            if !self.within_reach(from.0) {
+                // The arm's geometry ends the turn here: it cannot take the next posture.
+                break;
+            }
             let moved = self.probe.move_free(back, from.0, from.1).end;
             self.evidence
                 .record(matches!(moved, MotionEnd::Timeout | MotionEnd::Blocked).then_some(moved));
             if moved != MotionEnd::Limit {
+                // A turn that stopped against the surface could not turn; one that stopped
+                // touching nothing is a failed motion.
+                let touching = elsewhere(self.probe.sensors());
+                if matches!(moved, MotionEnd::Timeout | MotionEnd::Blocked) && !touching {
+                    not_turned = self.evidence.since(&before).drive_failure();
+                }
                 failed = Some(None);
                 break;
             }
@@ -128,6 +176,9 @@ impl Run<'_> {
                     inserted_from.push(from);
                 }
                 _ => {
+                    if stuck && !s.in_contact() {
+                        not_turned = self.evidence.since(&before).drive_failure();
+                    }
                     failed = Some(Some(from));
                     break;
                 }
@@ -158,10 +209,13 @@ impl Run<'_> {
         }
         let turned_by = reached[reached.len() - 1].0;
         if turned_by == 0.0 {
+            if let Some(reason) = not_turned {
+                return Err(reason);
+            }
             self.out.counters.tip_rotations_blocked += 1;
-            return None;
+            return Ok(None);
         }
         self.out.counters.tip_rotations += 1;
-        Some(second)
+        Ok(Some(second))
     }
 }
