@@ -237,6 +237,16 @@ fn ladder(sink: f64, below_m: f64, tip_touches: bool, clear_m: f64) -> Vec<f64> 
     first.into_iter().chain([0.0, clear_m]).collect()
 }
 
+impl Run<'_> {
+    /// Whether the arm can put its end joint at `joint` (1 mm inside its reach either way).
+    pub(super) fn within_reach(&self, joint: Vec2) -> bool {
+        let arm = self.probe.arm();
+        let r = (joint - arm.base).norm();
+        let margin = 1e-3;
+        r <= arm.link1_m + arm.link2_m - margin && r >= (arm.link1_m - arm.link2_m).abs() + margin
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::ladder;
@@ -261,15 +271,5 @@ mod tests {
         ] {
             assert!(r.windows(2).all(|w| w[0] != w[1]), "{r:?} repeats a rung");
         }
-    }
-}
-
-impl Run<'_> {
-    /// Whether the arm can put its end joint at `joint` (1 mm inside its reach either way).
-    pub(super) fn within_reach(&self, joint: Vec2) -> bool {
-        let arm = self.probe.arm();
-        let r = (joint - arm.base).norm();
-        let margin = 1e-3;
-        r <= arm.link1_m + arm.link2_m - margin && r >= (arm.link1_m - arm.link2_m).abs() + margin
     }
 }
