@@ -44,18 +44,18 @@ fn every_hand_made_world_is_traced_by_pulling() {
 }
 
 #[test]
-fn every_hand_made_world_ends_with_a_scored_record() {
+fn every_hand_made_world_is_explored_and_scored_in_full() {
     for f in common::world_files() {
         let w = common::load(&f);
         let out = run_ideal(&w);
         let r = &out.record;
+        assert_eq!(r.status, RunStatus::Complete, "{}", r.world);
         assert!(
-            matches!(r.status, RunStatus::Complete | RunStatus::Incomplete),
-            "{}: {}",
+            r.metrics.coverage >= 0.95,
+            "{}: coverage {}",
             r.world,
-            r.status
+            r.metrics.coverage
         );
-        assert!((0.0..=1.0).contains(&r.metrics.coverage));
         assert!(
             r.metrics.touchable_length_m > 0.0
                 && r.metrics.contour_length_m >= r.metrics.touchable_length_m

@@ -4,6 +4,7 @@
 mod config;
 mod controller;
 mod demo;
+mod free_move;
 mod friction;
 mod friction_lab;
 mod instruments;

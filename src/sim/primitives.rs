@@ -3,10 +3,11 @@
 
 use super::Rig;
 use super::controller::{Command, EndGoal};
+use super::free_move::Arrival;
 use crate::geometry::{Vec2, wrap_pi};
 use crate::probe::{
     ArmGeometry, Insertion, MotionEnd, MotionOutcome, Probe, RotationFreedom, Sensors,
-    TraceCommand, TraceControl, Turn, WAYPOINT_M, WAYPOINT_RAD,
+    TraceCommand, TraceControl, Turn,
 };
 
 /// Force at which a lagging set point counts as blocked, N.
@@ -27,8 +28,6 @@ const SETTLE_MIN_S: f64 = 0.02;
 const RELEASE_ANGLE_RAD: f64 = 0.02;
 /// Angle error at which a swing counts as blocked, radians.
 const BLOCK_ANGLE_RAD: f64 = 0.15;
-/// Travel within which a free move that starts touching must come off the contact, metres.
-const LEAVE_M: f64 = 0.003;
 /// Longest an insertion's preload waits, beyond its own time, for the touch to hold, seconds.
 /// On development physics 99.5% of the touches that hold did so within 0.1 s (median 19 ms); a
 /// touch that has not held by then has slid off an edge and will not (`docs/ALGORITHM.md`).
@@ -101,7 +100,7 @@ impl Rig {
         BLOCK_FORCE_N / self.config().gains().kp_n_per_m
     }
 
-    fn steps_for(&self, seconds: f64) -> u64 {
+    pub(super) fn steps_for(&self, seconds: f64) -> u64 {
         (seconds / self.dt()).ceil() as u64
     }
 
@@ -144,7 +143,7 @@ impl Rig {
         }
     }
 
-    fn outcome(&mut self, end: MotionEnd, travelled: f64) -> MotionOutcome {
+    pub(super) fn outcome(&mut self, end: MotionEnd, travelled: f64) -> MotionOutcome {
         self.record_posture();
         MotionOutcome {
             end,
@@ -154,7 +153,7 @@ impl Rig {
     }
 
     /// Drive the set point along `p0 + dir·d(t)` at `speed` until `done` says so.
-    fn linear<F>(
+    pub(super) fn linear<F>(
         &mut self,
         dir: Vec2,
         speed: f64,
@@ -426,118 +425,5 @@ impl Probe for Rig {
 
     fn cruise(&mut self, joint: Vec2, angle_rad: f64) -> MotionOutcome {
         self.free_motion(0.0, joint, angle_rad, Arrival::Cruise)
-    }
-}
-
-/// How a free move ends once its set point has arrived.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Arrival {
-    /// The arm comes to rest at the goal (within 0.5 mm and 2 mrad, slower than 5 mm/s): what a
-    /// sensing motion starts from.
-    Rest,
-    /// The end joint passes the goal (within [`WAYPOINT_M`] and [`WAYPOINT_RAD`]), still moving:
-    /// a waypoint another free move continues from.
-    Pass,
-    /// As `Pass`, flown at `cruise_speed_mps`: a waypoint of a way that keeps the whole probe
-    /// above the lid's line.
-    Cruise,
-}
-
-impl Rig {
-    /// [`Probe::move_free`], [`Probe::move_through`] and [`Probe::cruise`]: retract, then drive
-    /// the set point straight to `joint` and `angle_rad` at the free speed (the cruise speed for
-    /// a cruise), then wait for `arrival`.
-    fn free_motion(
-        &mut self,
-        retract_m: f64,
-        joint: Vec2,
-        angle_rad: f64,
-        arrival: Arrival,
-    ) -> MotionOutcome {
-        let s0 = Rig::sensors(self).clone();
-        let speed = self.config().free_speed_mps;
-        let a0 = s0.probe_angle();
-        if retract_m > 0.0 {
-            self.linear(
-                -s0.probe_dir,
-                speed,
-                retract_m,
-                EndGoal::Angle(a0),
-                |_, _| None,
-            );
-        }
-        let p1 = Rig::sensors(self).joint_pos;
-        let a1 = Rig::sensors(self).probe_angle();
-        let da = wrap_pi(angle_rad - a1);
-        let dist = (joint - p1).norm();
-        let probe_m = Rig::arm(self).probe_m;
-        let move_speed = match arrival {
-            Arrival::Cruise => self.config().cruise_speed_mps,
-            Arrival::Rest | Arrival::Pass => speed,
-        };
-        let duration = self.config().move_s(dist, da, probe_m, move_speed);
-        let n = self.steps_for(duration);
-        let dir = if dist > 0.0 {
-            (joint - p1) / dist
-        } else {
-            Vec2::zeros()
-        };
-        let mut end = MotionEnd::Limit;
-        // A move that starts touching may move off the contact: it counts only once the probe
-        // has been free, or if it still touches after LEAVE_M of travel.
-        let mut leaving = Rig::sensors(self).in_contact();
-        for i in 1..=n {
-            let f = i as f64 / n as f64;
-            let vel = if i < n {
-                dir * (dist / duration)
-            } else {
-                Vec2::zeros()
-            };
-            self.step(Command {
-                target: p1 + (joint - p1) * f,
-                target_vel: vel,
-                end: EndGoal::Angle(a1 + da * f),
-            });
-            let s = Rig::sensors(self);
-            if !s.in_contact() {
-                leaving = false;
-            } else if !leaving || (s.joint_pos - p1).norm() > LEAVE_M {
-                end = MotionEnd::Contact;
-                break;
-            }
-        }
-        if end == MotionEnd::Limit {
-            let cmd = Command {
-                target: joint,
-                target_vel: Vec2::zeros(),
-                end: EndGoal::Angle(angle_rad),
-            };
-            let mut settled = false;
-            for _ in 0..self.steps_for(1.0) {
-                self.step(cmd);
-                let s = Rig::sensors(self);
-                if s.in_contact() {
-                    end = MotionEnd::Contact;
-                    break;
-                }
-                let (off, turn) = (
-                    (s.joint_pos - joint).norm(),
-                    wrap_pi(s.probe_angle() - angle_rad).abs(),
-                );
-                let arrived = match arrival {
-                    Arrival::Rest => off < 5e-4 && turn < 2e-3 && s.joint_vel.norm() < 5e-3,
-                    Arrival::Pass | Arrival::Cruise => off < WAYPOINT_M && turn < WAYPOINT_RAD,
-                };
-                if arrived {
-                    settled = true;
-                    break;
-                }
-            }
-            if end == MotionEnd::Limit && !settled {
-                end = MotionEnd::Timeout;
-            }
-        }
-        let travelled = (Rig::sensors(self).joint_pos - p1).norm();
-        self.outcome(end, travelled)
     }
 }
