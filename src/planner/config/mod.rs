@@ -7,122 +7,87 @@
 
 use serde::{Deserialize, Serialize};
 
-/// A family of insertion lines tried when entering an area (see `explore::passes`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum PassFamily {
-    /// Theorem 1's line: through the middle of `lid ∩ G ∩ V` towards the middle of `AB`.
-    Theorem1,
-    /// When the lid misses `G ∩ V`: from the lid point nearest `AB`'s middle towards it.
-    GvMiss,
-    /// From Theorem 1's lid point towards the quarter points of `AB`.
-    QuarterAims,
-    /// From points spread along the lid towards `AB`'s middle.
-    LidToMiddle,
-    /// Straight in (along the lid's inward normal) from points of the lid.
-    LidDown,
-    /// Straight in above points of the area's own chord.
-    AboveChord,
-    /// A fan of lines from across the lid through points all along `AB`.
-    Fan,
-    /// Lines turned about chord points next to each end (the pivot ladder).
-    Pivot,
-    /// Lines that graze two known corners: from just inside a lid end, past an area end on the
-    /// area's side (the deepest lines into a pocket behind that end).
-    Graze,
+/// A closed set of named rules, declared once: the enum (serde names and the order its values
+/// sort in), `ALL` (every rule, in the default order) and `name()` all come from one list.
+macro_rules! named_rules {
+    ($(#[$m:meta])* pub enum $T:ident { $($(#[$vm:meta])* $V:ident => $name:literal,)+ }) => {
+        $(#[$m])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+        pub enum $T {
+            $($(#[$vm])* #[serde(rename = $name)] $V,)+
+        }
+
+        impl $T {
+            /// Every one, in the default order.
+            pub const ALL: [$T; [$($name),+].len()] = [$($T::$V),+];
+
+            /// The name used in configs and records.
+            pub fn name(self) -> &'static str {
+                match self {
+                    $($T::$V => $name,)+
+                }
+            }
+        }
+    };
 }
 
-impl PassFamily {
-    /// Every family, in the default order.
-    pub const ALL: [PassFamily; 9] = [
-        PassFamily::Theorem1,
-        PassFamily::GvMiss,
-        PassFamily::QuarterAims,
-        PassFamily::LidToMiddle,
-        PassFamily::LidDown,
-        PassFamily::AboveChord,
-        PassFamily::Fan,
-        PassFamily::Pivot,
-        PassFamily::Graze,
-    ];
-
-    /// The name used in configs and records.
-    pub fn name(self) -> &'static str {
-        match self {
-            PassFamily::Theorem1 => "theorem1",
-            PassFamily::GvMiss => "gv-miss",
-            PassFamily::QuarterAims => "quarter-aims",
-            PassFamily::LidToMiddle => "lid-to-middle",
-            PassFamily::LidDown => "lid-down",
-            PassFamily::AboveChord => "above-chord",
-            PassFamily::Fan => "fan",
-            PassFamily::Pivot => "pivot",
-            PassFamily::Graze => "graze",
-        }
+named_rules! {
+    /// A family of insertion lines tried when entering an area (see `explore::passes`).
+    pub enum PassFamily {
+        /// Theorem 1's line: through the middle of `lid ∩ G ∩ V` towards the middle of `AB`.
+        Theorem1 => "theorem1",
+        /// When the lid misses `G ∩ V`: from the lid point nearest `AB`'s middle towards it.
+        GvMiss => "gv-miss",
+        /// From Theorem 1's lid point towards the quarter points of `AB`.
+        QuarterAims => "quarter-aims",
+        /// From points spread along the lid towards `AB`'s middle.
+        LidToMiddle => "lid-to-middle",
+        /// Straight in (along the lid's inward normal) from points of the lid.
+        LidDown => "lid-down",
+        /// Straight in above points of the area's own chord.
+        AboveChord => "above-chord",
+        /// A fan of lines from across the lid through points all along `AB`.
+        Fan => "fan",
+        /// Lines turned about chord points next to each end (the pivot ladder).
+        Pivot => "pivot",
+        /// Lines that graze two known corners: from just inside a lid end, past an area end on the
+        /// area's side (the deepest lines into a pocket behind that end).
+        Graze => "graze",
     }
 }
 
-/// A rule that rescues an area (or a motion) when the passes alone would not.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Fallback {
-    /// Inside a pass: insert again when the first touch did not hold (the tip slipped off).
-    Reinsert,
-    /// Inside a pass: a touch that slid off even after the reinserts is a tip contact when the
-    /// rotation-freedom probe finds one side blocked (the tip rests against a face it met at a
-    /// grazing angle, without the preload holding it there).
-    FeltGraze,
-    /// A lid's own area with no tip contact: start from a touch that did not hold.
-    GrazedTouch,
-    /// No tip reached the area but the probe's side touched its contour: split it there.
-    SideSplit,
-    /// Before a `W3` verdict on an area whose chord is shorter than two `eps`: a pass's tip
-    /// touched the surface on the chord's middle half, so the contour lies along the chord
-    /// there; the area is closed like a `W2` area.
-    FlushClose,
-    /// Before a `W3` verdict: trace from each end's posture towards the other end.
-    EndTraces,
-    /// Inside tracing: a trace whose tip lifted off at once is tried again with the probe tilted.
-    TiltedRetry,
-    /// Inside tracing: a first trace whose probe's side met the surface at once (the probe lay
-    /// along a wall) is tried again from the same point with the joint moving nearly along the
-    /// probe, turned `trace.hug_rad` away from the side the tip is pressed to.
-    WallHug,
-    /// Before a `W3` verdict on an area whose two ends one probe posture found (its tip on one,
-    /// its side along the other), or when `Area(G) = 0`: the paper's second posture
-    /// (Definition 1). The probe turns about its tip, joint to the free side, by the widest of
-    /// `trace.tip_rotation_turns_rad` it reaches; Theorem 1's line of the `G` that makes is
-    /// flown. No turn reached: `Area(G) = 0` stands.
-    TipRotation,
-}
-
-impl Fallback {
-    /// Every fallback, in the default order.
-    pub const ALL: [Fallback; 9] = [
-        Fallback::Reinsert,
-        Fallback::FeltGraze,
-        Fallback::GrazedTouch,
-        Fallback::SideSplit,
-        Fallback::FlushClose,
-        Fallback::EndTraces,
-        Fallback::TipRotation,
-        Fallback::TiltedRetry,
-        Fallback::WallHug,
-    ];
-
-    /// The name used in configs and records.
-    pub fn name(self) -> &'static str {
-        match self {
-            Fallback::Reinsert => "reinsert",
-            Fallback::FeltGraze => "felt-graze",
-            Fallback::GrazedTouch => "grazed-touch",
-            Fallback::SideSplit => "side-split",
-            Fallback::FlushClose => "flush-close",
-            Fallback::EndTraces => "end-traces",
-            Fallback::TiltedRetry => "tilted-retry",
-            Fallback::WallHug => "wall-hug",
-            Fallback::TipRotation => "tip-rotation",
-        }
+named_rules! {
+    /// A rule that rescues an area (or a motion) when the passes alone would not.
+    pub enum Fallback {
+        /// Inside a pass: insert again when the first touch did not hold (the tip slipped off).
+        Reinsert => "reinsert",
+        /// Inside a pass: a touch that slid off even after the reinserts is a tip contact when the
+        /// rotation-freedom probe finds one side blocked (the tip rests against a face it met at a
+        /// grazing angle, without the preload holding it there).
+        FeltGraze => "felt-graze",
+        /// A lid's own area with no tip contact: start from a touch that did not hold.
+        GrazedTouch => "grazed-touch",
+        /// No tip reached the area but the probe's side touched its contour: split it there.
+        SideSplit => "side-split",
+        /// Before a `W3` verdict on an area whose chord is shorter than two `eps`: a pass's tip
+        /// touched the surface on the chord's middle half, so the contour lies along the chord
+        /// there; the area is closed like a `W2` area.
+        FlushClose => "flush-close",
+        /// Before a `W3` verdict: trace from each end's posture towards the other end.
+        EndTraces => "end-traces",
+        /// Before a `W3` verdict on an area whose two ends one probe posture found (its tip on one,
+        /// its side along the other), or when `Area(G) = 0`: the paper's second posture
+        /// (Definition 1). The probe turns about its tip, joint to the free side, by the widest of
+        /// `trace.tip_rotation_turns_rad` it reaches; Theorem 1's line of the `G` that makes is
+        /// flown. No turn reached: `Area(G) = 0` stands if the turn met the surface or the arm
+        /// cannot take the posture; a turn whose moves failed leaves the area unknown.
+        TipRotation => "tip-rotation",
+        /// Inside tracing: a trace whose tip lifted off at once is tried again with the probe tilted.
+        TiltedRetry => "tilted-retry",
+        /// Inside tracing: a first trace whose probe's side met the surface at once (the probe lay
+        /// along a wall) is tried again from the same point with the joint moving nearly along the
+        /// probe, turned `trace.hug_rad` away from the side the tip is pressed to.
+        WallHug => "wall-hug",
     }
 }
 
