@@ -26,6 +26,7 @@ from ._pullsense import (
     register,
     run,
     strategies,
+    succeeded,
     version,
     worlds,
 )
@@ -42,6 +43,7 @@ __all__ = [
     "register",
     "run",
     "strategies",
+    "succeeded",
     "version",
     "worlds",
 ]

@@ -175,3 +175,6 @@ class EnvCore:
 def time_actions(world: WorldArg, actions: Sequence[Action], backend: str = "ideal",
                  config: Config = None, seed: int = 0) -> Tuple[float, float]:
     """Seconds to fly ``actions`` on the bare backend probe and through an episode, from Rust."""
+
+def succeeded(record: Mapping[str, Any], config: Config = None) -> bool:
+    """Whether a run record meets the success criteria (``config``'s, the default's when None)."""

@@ -382,6 +382,23 @@ fn oracle<'py>(
     Ok(d)
 }
 
+/// Whether a run record (a dict from `run`, `batch` or a results file) meets the success
+/// criteria: `config`'s `[success]`, the default's when None.
+#[pyfunction]
+#[pyo3(signature = (record, config = None))]
+fn succeeded(record: &Bound<'_, PyAny>, config: Option<&Bound<'_, PyAny>>) -> PyResult<bool> {
+    let cfg = config_of(config)?;
+    let mut value: serde_json::Value = pythonize::depythonize(record)
+        .map_err(|e| bad(format!("succeeded: not a run record: {e}")))?;
+    if let Some(m) = value.as_object_mut() {
+        m.remove("index");
+        m.remove("batch");
+    }
+    let r: pullsense::eval::RunRecord = serde_json::from_value(value)
+        .map_err(|e| bad(format!("succeeded: not a run record: {e} [rule: record]")))?;
+    Ok(r.succeeded(&cfg.success))
+}
+
 /// The embedded default configuration, as a dict (units in the field names).
 #[pyfunction]
 fn default_config(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
@@ -414,6 +431,7 @@ fn _pullsense(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(read_results_table, m)?,
         wrap_pyfunction!(oracle, m)?,
         wrap_pyfunction!(default_config, m)?,
+        wrap_pyfunction!(succeeded, m)?,
         wrap_pyfunction!(version, m)?,
         wrap_pyfunction!(env::time_actions, m)?,
     ] {

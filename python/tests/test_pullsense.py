@@ -55,6 +55,12 @@ def test_run_and_batch_give_scored_records_on_both_backends():
     strip = lambda rs: [{k: v for k, v in r.items() if k != "wall_time_s"} for r in rs]
     assert strip(one) == strip(two), "same records whatever the thread count"
     assert [r["index"] for r in one] == [0, 1, 2, 3]
+    # The success test reads zero and fires.
+    assert pullsense.succeeded(ideal) and all(pullsense.succeeded(r) for r in one)
+    assert not pullsense.succeeded({**ideal, "coverage": 0.9})
+    assert pullsense.succeeded({**ideal, "coverage": 0.9}, config={"success": {"min_coverage": 0.8}})
+    with pytest.raises(pullsense.PullsenseError, match=r"\[rule: record\]"):
+        pullsense.succeeded({"world": "x"})
 
 
 class Poke:
