@@ -218,7 +218,7 @@ pub fn parse_results(text: &str, file: &str) -> Result<ResultsText, String> {
         let torn = last && !line.ends_with('\n');
         let body = line.trim();
         if !body.is_empty() {
-            match serde_json::from_str::<BatchRecord>(body) {
+            match serde_json::from_str::<BatchRecord>(body).or_else(|e| migrated(body).ok_or(e)) {
                 Ok(rec) => out.records.push((n, rec)),
                 Err(_) if is_header(body) => match parse_header(body, file, n) {
                     Ok(h) if out.header.is_none() && out.records.is_empty() => out.header = Some(h),
@@ -272,7 +272,36 @@ fn parse_header(body: &str, file: &str, line: usize) -> Result<ResultsHeader, St
         ));
     }
     serde_json::from_str(body)
+        .or_else(|e| migrated(body).ok_or(e))
         .map_err(|e| format!("{file}: line {line}: not a results header: {e} [rule: header]"))
+}
+
+/// Fallbacks that files written by earlier versions may name and this version no longer has
+/// (they changed no run in the ablation on either backend and were removed).
+const REMOVED_FALLBACKS: [&str; 2] = ["grazed-touch", "side-split"];
+
+/// A record or header line of an earlier version, without the removed fallbacks' names (in a
+/// record's `found_by`, in a header's settings), if that makes it parse.
+fn migrated<T: serde::de::DeserializeOwned>(body: &str) -> Option<T> {
+    let mut v: serde_json::Value = serde_json::from_str(body).ok()?;
+    let removed = |name: &str| REMOVED_FALLBACKS.contains(&name);
+    if let Some(m) = v
+        .pointer_mut("/found_by/fallbacks")
+        .and_then(|f| f.as_object_mut())
+    {
+        m.retain(|k, _| !removed(k));
+    }
+    if let Some(settings) = v.get_mut("settings").and_then(|s| s.as_array_mut()) {
+        for s in settings {
+            if let Some(list) = s
+                .pointer_mut("/config/planner/fallbacks")
+                .and_then(|f| f.as_array_mut())
+            {
+                list.retain(|x| !x.as_str().is_some_and(removed));
+            }
+        }
+    }
+    serde_json::from_value(v).ok()
 }
 
 /// The header line (with its newline).
@@ -328,6 +357,49 @@ mod tests {
         assert_eq!(back.header.as_ref(), Some(&h));
         assert_eq!(h.settings_of(1), Some(&RunSettings::default()));
         assert_eq!(h.settings_of(2), None);
+    }
+
+    #[test]
+    fn files_naming_removed_fallbacks_still_read_and_unknown_names_do_not() {
+        // An earlier version's header listed the removed fallbacks in its settings, and its
+        // records counted them in `found_by`.
+        let mut header: serde_json::Value =
+            serde_json::from_str(header_line(&header()).trim()).unwrap();
+        header["settings"][0]["config"]["planner"]["fallbacks"]
+            .as_array_mut()
+            .unwrap()
+            .insert(1, "side-split".into());
+        let world =
+            crate::world::World::from_file(&crate::world::generate(1, crate::world::Family::Pits))
+                .unwrap();
+        let run = crate::eval::run_world(
+            &world,
+            &RunSettings {
+                backend: crate::eval::Backend::Ideal,
+                ..RunSettings::default()
+            },
+        );
+        let rec = BatchRecord {
+            index: 0,
+            run: run.record,
+            batch: None,
+        };
+        let mut line: serde_json::Value = serde_json::from_str(record_line(&rec).trim()).unwrap();
+        line["found_by"]["fallbacks"]["grazed-touch"] = 0.into();
+        let old = format!("{header}\n{line}\n");
+        let back = parse_results(&old, "old.jsonl").unwrap();
+        assert_eq!(back.records.len(), 1);
+        assert_eq!(back.records[0].1.run.found_by, rec.run.found_by);
+        let fallbacks = &back.header.unwrap().settings[0].config.planner.fallbacks;
+        assert_eq!(
+            fallbacks,
+            &crate::config::Config::default().planner.fallbacks
+        );
+        // A name no version ever had is still an error.
+        line["found_by"]["fallbacks"]["made-up"] = 0.into();
+        let bad = format!("{header}\n{line}\n");
+        let e = parse_results(&bad, "bad.jsonl").unwrap_err();
+        assert!(e.contains("line 2") && e.contains("[rule: record]"), "{e}");
     }
 
     #[test]

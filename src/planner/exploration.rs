@@ -43,8 +43,6 @@ pub struct PlannerCounters {
     pub w2_closures: u64,
     /// Areas verified non-reachable (`W3`).
     pub w3_verdicts: u64,
-    /// Areas split at a point the probe's side touched when no pass reached them with the tip.
-    pub side_splits: u64,
     /// Insertions of a local concave point search that rounded one of the area's ends and met
     /// the surface past it (the search then ends on its last point, or, where no line back holds
     /// the tip, splits the area there).

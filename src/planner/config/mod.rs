@@ -65,10 +65,6 @@ named_rules! {
         /// rotation-freedom probe finds one side blocked (the tip rests against a face it met at a
         /// grazing angle, without the preload holding it there).
         FeltGraze => "felt-graze",
-        /// A lid's own area with no tip contact: start from a touch that did not hold.
-        GrazedTouch => "grazed-touch",
-        /// No tip reached the area but the probe's side touched its contour: split it there.
-        SideSplit => "side-split",
         /// Before a `W3` verdict on an area whose chord is shorter than two `eps`: a pass's tip
         /// touched the surface on the chord's middle half, so the contour lies along the chord
         /// there; the area is closed like a `W2` area.
@@ -291,8 +287,9 @@ pub struct PlannerConfig {
     pub area_order: AreaOrder,
     /// The pass families, in the order they are tried.
     pub passes: Vec<PassFamily>,
-    /// The fallbacks in use; `grazed-touch`, `side-split` and `end-traces` are tried in this
-    /// order when no pass entered an area (`reinsert` and `tilted-retry` act inside motions).
+    /// The fallbacks in use; `flush-close`, `end-traces` and `tip-rotation` are tried in this
+    /// order when no pass entered an area (`reinsert`, `felt-graze`, `tilted-retry` and
+    /// `wall-hug` act inside motions).
     pub fallbacks: Vec<Fallback>,
     /// The pass-line families' geometry.
     pub lines: PassLinesConfig,

@@ -179,13 +179,6 @@ impl Scale {
                     && self.in_g(area, p)))
     }
 
-    /// Whether a side contact met on `line` is a point of the area's contour.
-    pub fn accepts_side(&self, area: &Area, line: &PassLine, p: Vec2) -> bool {
-        self.clear_of_ends(area, p)
-            && !self.past_an_end_on_the_line(area, p)
-            && self.crossed_chord(area, line, p)
-    }
-
     /// Whether a contact lies on the area's own contour (`Int(AB)`): strictly beyond its chord,
     /// between the rays from the chord's ends, and not one of the ends themselves.
     pub fn inside(&self, area: &Area, p: Vec2) -> bool {
@@ -320,7 +313,6 @@ mod tests {
         let past = v2(0.053, -0.02008);
         assert!(SCALE.past_an_end_on_the_line(&a, past));
         assert!(!SCALE.accepts(&a, &line, past));
-        assert!(!SCALE.accepts_side(&a, &line, past));
         // The same distance past B but below the line is the contour beyond: it counts.
         assert!(!SCALE.past_an_end_on_the_line(&a, v2(0.053, -0.03)));
         assert!(SCALE.accepts(&a, &line, v2(0.053, -0.03)));
@@ -340,7 +332,6 @@ mod tests {
         assert!(SCALE.rounded_an_end(&a, Segment::new(v2(0.2977, -0.0057), floor)));
         assert!(!SCALE.crossed_chord(&a, &down, floor));
         assert!(!SCALE.accepts(&a, &down, floor));
-        assert!(!SCALE.accepts_side(&a, &down, floor));
         // A line that enters through the chord and stays a diameter clear of A meets the
         // pocket past A: that counts.
         let slanted = beyond_chord(PassFamily::QuarterAims, v2(0.2877, 0.0), v2(0.3177, -0.02));

@@ -36,10 +36,6 @@ pub(super) struct EntryResult {
     /// The first accepted tip contact, the family of its line, and the fallback inside the
     /// pass that found it (`reinsert` or `felt-graze`), if one did.
     pub first: Option<(Posture, PassFamily, Option<Fallback>)>,
-    /// The first accepted touch that did not hold.
-    pub grazed: Option<Posture>,
-    /// The first accepted side contact.
-    pub side: Option<Posture>,
     /// The first tip contact that did not enter the area but lay on its chord's middle half.
     pub flush: Option<Posture>,
 }
@@ -80,17 +76,11 @@ impl Run<'_> {
                     found.first = Some((p, line.family, rescued));
                     break;
                 }
-                PassOutcome::Tip(_) | PassOutcome::Miss | PassOutcome::MotionFailed(_) => {}
-                PassOutcome::Grazed(p) => {
-                    if found.grazed.is_none() && self.scale.accepts(area, &line, p.contact) {
-                        found.grazed = Some(p);
-                    }
-                }
-                PassOutcome::Side(p) => {
-                    if found.side.is_none() && self.scale.accepts_side(area, &line, p.contact) {
-                        found.side = Some(p);
-                    }
-                }
+                PassOutcome::Tip(_)
+                | PassOutcome::Grazed(_)
+                | PassOutcome::Side(_)
+                | PassOutcome::Miss
+                | PassOutcome::MotionFailed(_) => {}
             }
             // A touch on the chord that shuts the area: no other line can find a way in.
             if found

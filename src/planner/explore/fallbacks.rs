@@ -43,26 +43,6 @@ impl Run<'_> {
             | Fallback::FeltGraze
             | Fallback::TiltedRetry
             | Fallback::WallHug => Rescue::Nothing,
-            Fallback::GrazedTouch => {
-                // A lid's own area has no postures to trace from. On a face every line meets at
-                // a grazing angle, a pass touches but cannot hold: the tracing torque can hold
-                // what the insertion could not. Only when nothing else touched.
-                let lid_area = area.posture_a.is_none() && area.posture_b.is_none();
-                match entry.grazed {
-                    Some(p) if lid_area && entry.side.is_none() => Rescue::Entered(p),
-                    _ => Rescue::Nothing,
-                }
-            }
-            Fallback::SideSplit => {
-                // No tip reached the area, but the probe's side touched its contour: that point
-                // is known (W1) and splits the area in two smaller ones.
-                let Some(p) = entry.side else {
-                    return Rescue::Nothing;
-                };
-                self.out.counters.side_splits += 1;
-                self.split(area, p, stack);
-                Rescue::Done
-            }
             Fallback::FlushClose => {
                 // Too narrow for a new point to stand clear of both ends, and a pass met the
                 // surface on the chord: what lies between the ends is the chord, within eps.
