@@ -320,7 +320,9 @@ def _main(argv: Optional[List[str]] = None) -> int:
     p.add_argument("--family", default="mixed")
     p.add_argument("--seeds", default="600000:600020", help="world seeds FIRST:END (END excluded)")
     p.add_argument("--backend", choices=["ideal", "physics"], default="ideal")
-    p.add_argument("--max-primitives", type=int, default=1000)
+    p.add_argument("--max-primitives", type=int, default=None,
+                   help="the episode budget (default: 1000 for the random agent; none for a planner, "
+                        "which keeps its own)")
     p.add_argument("--agent-seed", type=int, default=0, help="the random agent's seed")
     p.add_argument("--out", help="write one JSON line per episode here")
     a = p.parse_args(argv)
@@ -330,8 +332,9 @@ def _main(argv: Optional[List[str]] = None) -> int:
         print(f"--seeds: `{a.seeds}` is not FIRST:END [rule: seed-range]", file=sys.stderr)
         return 2
     try:
+        budget = a.max_primitives or (1000 if a.agent == "random" else 1_000_000_000)
         env = TactileExploreEnv(family=a.family, seeds=(lo, hi), backend=a.backend,
-                                max_primitives=a.max_primitives)
+                                max_primitives=budget)
     except _pullsense.PullsenseError as e:
         print(e, file=sys.stderr)
         return 2
@@ -362,9 +365,10 @@ def _main(argv: Optional[List[str]] = None) -> int:
     print(f"  sensed coverage: mean {statistics.mean(cov):.3f}, median {statistics.median(cov):.3f}, "
           f"episodes >= 0.95: {sum(c >= 0.95 for c in cov)}/{len(cov)}")
     print(f"  primitives: median {statistics.median(prims):.0f}; ended by done {done}, by budget {len(rows) - done}")
-    if "score_coverage" in rows[0]:
-        sc = [r["score_coverage"] for r in rows]
-        print(f"  the planner's own output scored: coverage mean {statistics.mean(sc):.3f}")
+    sc = [r["score_coverage"] for r in rows if "score_coverage" in r]
+    if sc:
+        print(f"  the planner's own output scored: coverage mean {statistics.mean(sc):.3f} "
+              f"({len(sc)} finished)")
     return 0
 
 

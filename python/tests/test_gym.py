@@ -114,3 +114,15 @@ def test_bad_actions_and_arguments_raise_one_line_errors():
         TactileExploreEnv(seeds=(5, 5))
     with pytest.raises(pullsense.PullsenseError, match="unknown family"):
         TactileExploreEnv(family="bowls")
+
+
+def test_the_command_line_prints_the_returns(capsys):
+    from pullsense.gym import _main
+
+    assert _main(["--agent", "pulling", "--seeds", "600005:600007"]) == 0
+    out = capsys.readouterr().out
+    assert "ended by done 2, by budget 0" in out and "scored: coverage" in out
+    assert _main(["--agent", "random", "--seeds", "600005:600006", "--max-primitives", "3"]) == 0
+    assert "ended by done 0, by budget 1" in capsys.readouterr().out
+    assert _main(["--seeds", "x"]) == 2
+    assert "[rule: seed-range]" in capsys.readouterr().err
