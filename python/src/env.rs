@@ -3,7 +3,8 @@
 //! floats; [`Driver`] is a registered planner driven one primitive at a time through the same
 //! actions (the reference agent); [`PyReply`] what a primitive returned.
 
-use crate::{WorldArg, bad, config_of, probe::sensors_dict, strategy_of};
+use crate::probe::{end_name, reply_dict, sensors_dict};
+use crate::{WorldArg, bad, config_of, strategy_of};
 use pullsense::eval::{Backend, Episode};
 use pullsense::geometry::v2;
 use pullsense::planner::{Exploration, Next, Stepper};
@@ -174,35 +175,13 @@ impl PyReply {
     /// rotation-freedom answer.
     #[getter]
     fn end(&self) -> Option<&'static str> {
-        self.reply.motion().map(|m| match m.end {
-            MotionEnd::Contact => "contact",
-            MotionEnd::Limit => "limit",
-            MotionEnd::Blocked => "blocked",
-            MotionEnd::Timeout => "timeout",
-            MotionEnd::Stopped => "stopped",
-        })
+        self.reply.motion().map(|m| end_name(m.end))
     }
 
     /// The reply as a dict: `{"end", "travelled", "sensors"}` for a motion, `{"ccw_free",
     /// "cw_free", "blocked"}` for a rotation-freedom answer.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let d = PyDict::new(py);
-        match &self.reply {
-            Reply::Motion(m) => {
-                d.set_item("end", self.end())?;
-                d.set_item("travelled", m.travelled)?;
-                d.set_item("sensors", sensors_dict(py, &m.sensors)?)?;
-            }
-            Reply::Freedom(f) => {
-                d.set_item("ccw_free", f.ccw_free)?;
-                d.set_item("cw_free", f.cw_free)?;
-                match &f.blocked {
-                    Some(s) => d.set_item("blocked", sensors_dict(py, s)?)?,
-                    None => d.set_item("blocked", py.None())?,
-                }
-            }
-        }
-        Ok(d)
+        reply_dict(py, &self.reply)
     }
 }
 
@@ -529,7 +508,6 @@ pub fn time_actions(
     config: Option<&Bound<'_, PyAny>>,
     seed: u64,
 ) -> PyResult<(f64, f64)> {
-    use pullsense::probe::Probe;
     use std::time::Instant;
     let world = world.world()?;
     let backend: Backend = backend.parse().map_err(bad)?;
@@ -539,16 +517,7 @@ pub fn time_actions(
         .map(|&(k, s, x)| command_of(k, s, x))
         .collect::<Result<_, _>>()
         .map_err(bad)?;
-    let mut rig_cfg = cfg.rig.clone();
-    rig_cfg.noise_seed = seed;
-    let mut probe: Box<dyn Probe> = match backend {
-        Backend::Physics => {
-            Box::new(pullsense::sim::Rig::new(&world, &rig_cfg).map_err(|e| bad(e.to_string()))?)
-        }
-        Backend::Ideal => Box::new(
-            pullsense::ideal::IdealProbe::new(&world, &rig_cfg).map_err(|e| bad(e.to_string()))?,
-        ),
-    };
+    let mut probe = Episode::backend(&world, backend, &cfg, seed).map_err(bad)?;
     let t0 = Instant::now();
     for c in &cmds {
         std::hint::black_box(c.apply(probe.as_mut(), &mut |_| TraceControl::Continue));

@@ -10,7 +10,8 @@ mod probe;
 use probe::PyPlanner;
 use pullsense::batch::{
     BatchJob, BatchRecord, BatchTag, Provenance, RandomSpec, ResultsHeader, ResultsKind, Shard,
-    cell_text, flat_table, parse_results, random_worlds, results_text, run_all,
+    cell_text, decode_results_bytes, flat_table, parse_results, random_worlds, results_text,
+    run_all,
 };
 use pullsense::config::Config;
 use pullsense::eval::{Backend, RunSettings, Strategy, register as register_strategy};
@@ -315,17 +316,7 @@ type Table<'py> = (Bound<'py, PyAny>, Vec<String>, Vec<Vec<String>>);
 #[pyo3(signature = (path, with_config = false))]
 fn read_results_table<'py>(py: Python<'py>, path: &str, with_config: bool) -> PyResult<Table<'py>> {
     let bytes = std::fs::read(path).map_err(|e| bad(format!("{path}: cannot read: {e}")))?;
-    let bytes = if path.ends_with(".gz") {
-        use std::io::Read;
-        let mut out = Vec::new();
-        flate2::read::GzDecoder::new(&bytes[..])
-            .read_to_end(&mut out)
-            .map_err(|e| bad(format!("{path}: not gzip data: {e}")))?;
-        out
-    } else {
-        bytes
-    };
-    let text = String::from_utf8(bytes).map_err(|_| bad(format!("{path}: not UTF-8 text")))?;
+    let text = decode_results_bytes(bytes, path).map_err(bad)?;
     let parsed = parse_results(&text, path).map_err(bad)?;
     if with_config && parsed.header.is_none() {
         return Err(bad(format!(

@@ -5,7 +5,8 @@
 use pullsense::geometry::{Vec2, v2};
 use pullsense::planner::{Exploration, Planner, Reason, Setup, Status};
 use pullsense::probe::{
-    Insertion, MotionEnd, MotionOutcome, Probe, Sensors, TraceCommand, TraceControl, Turn,
+    Command, Insertion, MotionEnd, MotionOutcome, Probe, Reply, Sensors, TraceCommand,
+    TraceControl, Turn,
 };
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
@@ -87,9 +88,21 @@ impl PyProbe {
         self.busy.set(false);
         Ok(out)
     }
+
+    /// Fly a motion command (no trace callback) with the interpreter released: its dict.
+    fn fly<'py>(&self, py: Python<'py>, cmd: Command) -> PyResult<Bound<'py, PyDict>> {
+        let o = self.motion(py, move |p| {
+            match cmd.apply(p, &mut |_| TraceControl::Continue) {
+                Reply::Motion(m) => m,
+                Reply::Freedom(_) => unreachable!("a motion command"),
+            }
+        })?;
+        outcome_dict(py, &o)
+    }
 }
 
-fn end_name(e: MotionEnd) -> &'static str {
+/// How a motion ended, as Python sees it.
+pub fn end_name(e: MotionEnd) -> &'static str {
     match e {
         MotionEnd::Contact => "contact",
         MotionEnd::Limit => "limit",
@@ -113,6 +126,23 @@ fn outcome_dict<'py>(py: Python<'py>, o: &MotionOutcome) -> PyResult<Bound<'py, 
     d.set_item("end", end_name(o.end))?;
     d.set_item("travelled", o.travelled)?;
     d.set_item("sensors", sensors_dict(py, &o.sensors)?)?;
+    Ok(d)
+}
+
+/// What a primitive returned, as a dict: `{"end", "travelled", "sensors"}` for a motion,
+/// `{"ccw_free", "cw_free", "blocked"}` for a rotation-freedom answer.
+pub fn reply_dict<'py>(py: Python<'py>, r: &Reply) -> PyResult<Bound<'py, PyDict>> {
+    let f = match r {
+        Reply::Motion(m) => return outcome_dict(py, m),
+        Reply::Freedom(f) => f,
+    };
+    let d = PyDict::new(py);
+    d.set_item("ccw_free", f.ccw_free)?;
+    d.set_item("cw_free", f.cw_free)?;
+    match &f.blocked {
+        Some(s) => d.set_item("blocked", sensors_dict(py, s)?)?,
+        None => d.set_item("blocked", py.None())?,
+    }
     Ok(d)
 }
 
@@ -150,8 +180,7 @@ impl PyProbe {
         } else {
             Insertion::slow(max_m)
         };
-        let o = self.motion(py, move |p| p.insert(cmd))?;
-        outcome_dict(py, &o)
+        self.fly(py, Command::Insert(cmd))
     }
 
     /// Rotate about the end joint, `turn` "ccw" or "cw", until contact or `max_angle_rad`.
@@ -170,27 +199,24 @@ impl PyProbe {
                 )));
             }
         };
-        let o = self.motion(py, move |p| p.swing(t, max_angle_rad))?;
-        outcome_dict(py, &o)
+        self.fly(
+            py,
+            Command::Swing {
+                turn: t,
+                max_angle_rad,
+            },
+        )
     }
 
     /// Rotate about the end joint by `angle_rad` (counter-clockwise positive).
     fn rotate_by<'py>(&self, py: Python<'py>, angle_rad: f64) -> PyResult<Bound<'py, PyDict>> {
-        let o = self.motion(py, move |p| p.rotate_by(angle_rad))?;
-        outcome_dict(py, &o)
+        self.fly(py, Command::RotateBy { angle_rad })
     }
 
     /// A small torque each way: `{"ccw_free": bool, "cw_free": bool, "blocked": sensors or None}`.
     fn rotation_freedom<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let r = self.with(|p| p.rotation_freedom())?;
-        let d = PyDict::new(py);
-        d.set_item("ccw_free", r.ccw_free)?;
-        d.set_item("cw_free", r.cw_free)?;
-        match &r.blocked {
-            Some(s) => d.set_item("blocked", sensors_dict(py, s)?)?,
-            None => d.set_item("blocked", py.None())?,
-        }
-        Ok(d)
+        reply_dict(py, &Reply::Freedom(r))
     }
 
     /// Trace: move the end joint along `direction` under the end-joint torque
@@ -252,9 +278,14 @@ impl PyProbe {
         joint: (f64, f64),
         angle_rad: f64,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let j = point(joint);
-        let o = self.motion(py, move |p| p.move_free(retract_m, j, angle_rad))?;
-        outcome_dict(py, &o)
+        self.fly(
+            py,
+            Command::MoveFree {
+                retract_m,
+                joint: point(joint),
+                angle_rad,
+            },
+        )
     }
 
     /// `move_free` to a waypoint another free move continues from (ends as the joint passes).
@@ -265,9 +296,14 @@ impl PyProbe {
         joint: (f64, f64),
         angle_rad: f64,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let j = point(joint);
-        let o = self.motion(py, move |p| p.move_through(retract_m, j, angle_rad))?;
-        outcome_dict(py, &o)
+        self.fly(
+            py,
+            Command::MoveThrough {
+                retract_m,
+                joint: point(joint),
+                angle_rad,
+            },
+        )
     }
 
     /// A fast free move wholly above everything the probe could touch.
@@ -277,9 +313,13 @@ impl PyProbe {
         joint: (f64, f64),
         angle_rad: f64,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let j = point(joint);
-        let o = self.motion(py, move |p| p.cruise(j, angle_rad))?;
-        outcome_dict(py, &o)
+        self.fly(
+            py,
+            Command::Cruise {
+                joint: point(joint),
+                angle_rad,
+            },
+        )
     }
 }
 

@@ -36,8 +36,8 @@ pub use job::{BatchJob, BatchRecord};
 pub use merge::{MergeError, ShardFile, merge_shards};
 pub use paired::{Interval, binomial_half_cdf, mcnemar_exact, paired_bootstrap};
 pub use results::{
-    Provenance, ResultsHeader, ResultsKind, ResultsText, SCHEMA_VERSION, header_line,
-    parse_results, record_line, results_text,
+    Provenance, ResultsHeader, ResultsKind, ResultsText, SCHEMA_VERSION, decode_results_bytes,
+    header_line, parse_results, record_line, results_text,
 };
 pub use runner::{run_all, run_batch};
 pub use shard::{Shard, SlurmArrayEnv};

@@ -244,6 +244,22 @@ pub fn parse_results(text: &str, file: &str) -> Result<ResultsText, String> {
     Ok(out)
 }
 
+/// The text of a results file's bytes, decompressed when `path` ends in `.gz`: errors name the
+/// file (`not gzip data`, `not UTF-8 text`). The caller reads the bytes; this only decodes them.
+pub fn decode_results_bytes(bytes: Vec<u8>, path: &str) -> Result<String, String> {
+    let bytes = if path.ends_with(".gz") {
+        use std::io::Read;
+        let mut out = Vec::new();
+        flate2::read::GzDecoder::new(&bytes[..])
+            .read_to_end(&mut out)
+            .map_err(|e| format!("{path}: not gzip data: {e}"))?;
+        out
+    } else {
+        bytes
+    };
+    String::from_utf8(bytes).map_err(|_| format!("{path}: not UTF-8 text"))
+}
+
 /// Whether a line that is not a record is a header (an object with `pullsense_results`).
 fn is_header(body: &str) -> bool {
     serde_json::from_str::<serde_json::Map<String, serde_json::Value>>(body)

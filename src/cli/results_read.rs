@@ -2,8 +2,9 @@
 //! records, for resume, merge, replay, compare, export and the results document.
 
 use super::io::bad;
-use pullsense::batch::{BatchRecord, ResultsHeader, ResultsText, parse_results};
-use std::io::Read;
+use pullsense::batch::{
+    BatchRecord, ResultsHeader, ResultsText, decode_results_bytes, parse_results,
+};
 use std::path::Path;
 
 /// The text of `path`, gunzipped when its name ends in `.gz`; `None` when there is no file.
@@ -14,18 +15,9 @@ pub fn read_text(path: &Path) -> anyhow::Result<Option<String>> {
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
         Err(e) => return Err(bad(format!("{shown}: cannot read: {e}"))),
     };
-    let bytes = if path.extension().is_some_and(|x| x == "gz") {
-        let mut out = Vec::new();
-        flate2::read::GzDecoder::new(&bytes[..])
-            .read_to_end(&mut out)
-            .map_err(|e| bad(format!("{shown}: not gzip data: {e}")))?;
-        out
-    } else {
-        bytes
-    };
-    String::from_utf8(bytes)
+    decode_results_bytes(bytes, &shown.to_string())
         .map(Some)
-        .map_err(|_| bad(format!("{shown}: not UTF-8 text")))
+        .map_err(bad)
 }
 
 /// The header and records of `path` (see [`parse_results`]); a missing file holds nothing.

@@ -44,21 +44,13 @@ impl Episode {
         config: &Config,
         seed: u64,
     ) -> Result<Episode, String> {
-        let mut rig_cfg = config.rig.clone();
-        rig_cfg.noise_seed = seed;
-        let (probe, radius_m): (Box<dyn Probe>, f64) = match backend {
-            Backend::Physics => (
-                Box::new(Rig::new(world, &rig_cfg).map_err(|e| e.to_string())?),
-                rig_cfg.probe.radius_m,
-            ),
-            Backend::Ideal => (
-                Box::new(IdealProbe::new(world, &rig_cfg).map_err(|e| e.to_string())?),
-                0.0,
-            ),
-        };
+        let probe = Episode::backend(world, backend, config, seed)?;
         let shape = ProbeShape {
             length_m: probe.arm().probe_m,
-            radius_m,
+            radius_m: match backend {
+                Backend::Physics => config.rig.probe.radius_m,
+                Backend::Ideal => 0.0,
+            },
         };
         let touch = touchability(world, shape, &config.oracle);
         let coverage = SensedCoverage::new(world, &touch);
@@ -73,6 +65,23 @@ impl Episode {
             coverage,
             primitives: 0,
             sim_time_s,
+        })
+    }
+
+    /// The bare backend an episode steps (the rig's sensor noise seeded by `seed`).
+    pub fn backend(
+        world: &World,
+        backend: Backend,
+        config: &Config,
+        seed: u64,
+    ) -> Result<Box<dyn Probe>, String> {
+        let mut rig_cfg = config.rig.clone();
+        rig_cfg.noise_seed = seed;
+        Ok(match backend {
+            Backend::Physics => Box::new(Rig::new(world, &rig_cfg).map_err(|e| e.to_string())?),
+            Backend::Ideal => {
+                Box::new(IdealProbe::new(world, &rig_cfg).map_err(|e| e.to_string())?)
+            }
         })
     }
 

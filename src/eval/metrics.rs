@@ -52,9 +52,32 @@ fn merge_intervals(mut v: Vec<(usize, f64, f64)>) -> Vec<(usize, f64, f64)> {
     out
 }
 
+/// How near a detected point must come to the contour to cover it: `max(eps, 1 mm)`, metres.
+pub(super) fn tolerance_m(world: &World) -> f64 {
+    world.eps().max(1e-3)
+}
+
+/// The touchable contour as samples `(point, length it stands for)`: each lid's contour cut into
+/// pieces of at most [`SAMPLE_M`], their midpoints, those the oracle calls touchable, lid by lid.
+pub(super) fn touchable_samples(world: &World, touch: &Touchability) -> Vec<(Vec2, f64)> {
+    let mut out = Vec::new();
+    for (&l, lid) in world.lids().iter().zip(&touch.lids) {
+        let c = world.lid_contour(l);
+        let n = (c.length() / SAMPLE_M).ceil().max(1.0) as usize;
+        let ds = c.length() / n as f64;
+        for i in 0..n {
+            let s = (i as f64 + 0.5) * ds;
+            if !lid.is_untouchable_at(s) {
+                out.push((c.point_at(s), ds));
+            }
+        }
+    }
+    out
+}
+
 /// Score `exp` on `world` against `touch` (computed for the probe the run used).
 pub fn score(world: &World, touch: &Touchability, exp: &Exploration) -> Metrics {
-    let tol = world.eps().max(1e-3);
+    let tol = tolerance_m(world);
     let mut segs: Vec<Segment> = Vec::new();
     for line in &exp.w1 {
         for w in line.windows(2) {
@@ -74,18 +97,12 @@ pub fn score(world: &World, touch: &Touchability, exp: &Exploration) -> Metrics 
         ..Metrics::default()
     };
     let mut covered = 0.0;
-    let contours: Vec<Polyline> = world.lids().iter().map(|&l| world.lid_contour(l)).collect();
-    for (k, lid) in touch.lids.iter().enumerate() {
-        let c = &contours[k];
-        let n = (c.length() / SAMPLE_M).ceil().max(1.0) as usize;
-        let ds = c.length() / n as f64;
-        for i in 0..n {
-            let s = (i as f64 + 0.5) * ds;
-            if !lid.is_untouchable_at(s) && near(c.point_at(s)) {
-                covered += ds;
-            }
+    for (p, ds) in touchable_samples(world, touch) {
+        if near(p) {
+            covered += ds;
         }
     }
+    let contours: Vec<Polyline> = world.lids().iter().map(|&l| world.lid_contour(l)).collect();
     m.coverage = if m.touchable_length_m > 0.0 {
         (covered / m.touchable_length_m).min(1.0)
     } else {

@@ -5,10 +5,7 @@ use crate::geometry::Vec2;
 use crate::oracle::Touchability;
 use crate::world::World;
 
-/// Spacing of the contour samples, metres (the scores' spacing).
-const SAMPLE_M: f64 = 5e-4;
-
-/// The touchable contour, sampled, and which samples a sensed contact has come within the
+/// The touchable contour, sampled as the scores sample it, and which samples a sensed contact has come within the
 /// scores' tolerance `max(eps, 1 mm)` of.
 #[derive(Debug, Clone)]
 pub struct SensedCoverage {
@@ -24,21 +21,11 @@ pub struct SensedCoverage {
 impl SensedCoverage {
     /// The touchable samples of `world`'s lid contours under `touch`, none covered yet.
     pub fn new(world: &World, touch: &Touchability) -> SensedCoverage {
-        let tol_m = world.eps().max(1e-3);
-        let (mut points, mut length_m) = (Vec::new(), Vec::new());
-        for (lid, t) in world.lids().iter().zip(&touch.lids) {
-            let c = world.lid_contour(*lid);
-            let n = (c.length() / SAMPLE_M).ceil().max(1.0) as usize;
-            let ds = c.length() / n as f64;
-            for i in 0..n {
-                let s = (i as f64 + 0.5) * ds;
-                if t.is_untouchable_at(s) {
-                    continue;
-                }
-                points.push(c.point_at(s));
-                length_m.push(ds);
-            }
-        }
+        let tol_m = super::metrics::tolerance_m(world);
+        let (points, length_m): (Vec<Vec2>, Vec<f64>) =
+            super::metrics::touchable_samples(world, touch)
+                .into_iter()
+                .unzip();
         SensedCoverage {
             grid: Grid::new(&points, tol_m),
             covered: vec![false; points.len()],
