@@ -2,8 +2,9 @@
 //! widest-first order), run on the same worlds as the full planner and compared with it.
 
 use super::{BatchRecord, Summary};
-use crate::config::{AreaOrder, PlannerConfig, SuccessCriteria};
+use crate::config::{PlannerConfig, SuccessCriteria};
 use crate::eval::RunRecord;
+use crate::planner::registry;
 use serde::Serialize;
 
 /// One planner variant of an ablation.
@@ -15,34 +16,20 @@ pub struct Variant {
     pub config: PlannerConfig,
 }
 
-/// The full planner, then one variant per rule in use with that rule left out: each pass
-/// family, each fallback, and widest-first order (replaced by the paper's latest-first).
+/// The full planner, then one variant per switchable rule in use, with that rule left out: the
+/// registry's pass families, fallbacks and settings ([`crate::planner::registry`]), in its order.
 pub fn variants(full: &PlannerConfig) -> Vec<Variant> {
     let mut out = vec![Variant {
         name: "full".into(),
         config: full.clone(),
     }];
-    for &p in &full.passes {
-        let mut c = full.clone();
-        c.passes.retain(|&q| q != p);
-        out.push(Variant {
-            name: format!("-{}", p.name()),
-            config: c,
-        });
-    }
-    for &f in &full.fallbacks {
-        out.push(Variant {
-            name: format!("-{}", f.name()),
-            config: full.without_fallback(f),
-        });
-    }
-    if full.area_order == AreaOrder::Widest {
-        let mut c = full.clone();
-        c.area_order = AreaOrder::Latest;
-        out.push(Variant {
-            name: "-widest-first".into(),
-            config: c,
-        });
+    for rule in registry::rules() {
+        if let Some(config) = rule.left_out(full) {
+            out.push(Variant {
+                name: format!("-{}", rule.name),
+                config,
+            });
+        }
     }
     out
 }
@@ -183,7 +170,7 @@ mod tests {
         let order = v.last().unwrap();
         assert_eq!(
             (order.name.as_str(), order.config.area_order),
-            ("-widest-first", AreaOrder::Latest)
+            ("-widest-first", crate::config::AreaOrder::Latest)
         );
     }
 }

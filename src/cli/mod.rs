@@ -89,6 +89,15 @@ enum Command {
   pullsense config > my.toml          # edit, keep only what you change
   pullsense --config my.toml batch --worlds random:20 -o runs.jsonl")]
     Config,
+    /// List the planner's rules: name, part of the loop, how each is switched off.
+    #[command(after_help = "Examples:
+  pullsense rules                     # one line per rule
+  pullsense rules --markdown > docs/rules.md")]
+    Rules {
+        /// Print the full rule list (what, why, where, switch) as Markdown.
+        #[arg(long)]
+        markdown: bool,
+    },
     /// Print a shell completion script.
     #[command(after_help = "Examples:
   pullsense completions bash > ~/.local/share/bash-completion/completions/pullsense
@@ -162,6 +171,10 @@ fn run(cli: Cli) -> anyhow::Result<i32> {
             print!("{}", pullsense::config::DEFAULT_CONFIG_TOML);
             Ok(0)
         }
+        Command::Rules { markdown } => {
+            rules(markdown);
+            Ok(0)
+        }
         Command::Completions { shell } => {
             clap_complete::generate(
                 shell,
@@ -172,6 +185,26 @@ fn run(cli: Cli) -> anyhow::Result<i32> {
             Ok(0)
         }
         Command::Man { dir } => man(dir.as_deref()),
+    }
+}
+
+/// `pullsense rules`: the registry, one line per rule, or as Markdown.
+fn rules(markdown: bool) {
+    use pullsense::planner::registry::{self, Switch};
+    if markdown {
+        print!("{}", registry::markdown());
+        return;
+    }
+    println!("{:<24} {:<12} switch", "rule", "part");
+    for r in registry::rules() {
+        let switch = match r.switch {
+            Switch::Pass(_) => "planner.passes",
+            Switch::Fallback(_) => "planner.fallbacks",
+            Switch::Setting(s) => s.text(),
+            Switch::Core(_) => "core (always on)",
+            Switch::Rig => "rig (always on)",
+        };
+        println!("{:<24} {:<12} {switch}", r.name, r.group.key());
     }
 }
 

@@ -28,6 +28,7 @@ pub mod naive;
 pub mod primitive_time;
 pub mod reason;
 pub mod regions;
+pub mod registry;
 mod stepper;
 pub mod strategy;
 pub mod tracing;
