@@ -449,7 +449,11 @@ fn only_sim_imports_rapier() {
 
 #[test]
 fn batches_drive_runs_only_through_eval() {
-    assert_allowed("batch", &["eval", "config", "world", "geometry"]);
+    // The rules' registry (names and switches, no runs) gives the ablation its variants.
+    assert_allowed(
+        "batch",
+        &["eval", "config", "world", "geometry", "planner::rules"],
+    );
 }
 
 #[test]

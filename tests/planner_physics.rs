@@ -27,10 +27,12 @@ fn physics(name: &str) -> pullsense::eval::RunOutput {
 fn a_probe_standing_normal_to_a_tread_is_tilted_and_the_steps_are_traced() {
     let out = physics("stepped-pit");
     let r = &out.record;
-    let c = out.exploration.expect("explored").counters;
+    let x = out.exploration.expect("explored");
+    let c = x.counters;
     // On the flat treads the search ends with the probe near the normal, where pulling lifts
     // the tip at once; the tilted retry is what lets the trace hold.
-    assert!(c.tilted_retries > 0, "{c:?}");
+    let tilted = x.found_by.fallbacks[&pullsense::planner::Fallback::TiltedRetry];
+    assert!(tilted > 0, "{:?}", x.found_by);
     assert_eq!(r.status, pullsense::eval::RunStatus::Complete, "{c:?}");
     assert!(
         r.metrics.coverage >= 0.95,

@@ -4,7 +4,7 @@
 use super::{BatchRecord, Summary};
 use crate::config::{PlannerConfig, SuccessCriteria};
 use crate::eval::RunRecord;
-use crate::planner::registry;
+use crate::planner::rules;
 use serde::Serialize;
 
 /// One planner variant of an ablation.
@@ -17,13 +17,13 @@ pub struct Variant {
 }
 
 /// The full planner, then one variant per switchable rule in use, with that rule left out: the
-/// registry's pass families, fallbacks and settings ([`crate::planner::registry`]), in its order.
+/// registry's pass families, fallbacks and settings ([`crate::planner::rules`]), in its order.
 pub fn variants(full: &PlannerConfig) -> Vec<Variant> {
     let mut out = vec![Variant {
         name: "full".into(),
         config: full.clone(),
     }];
-    for rule in registry::rules() {
+    for rule in rules::rules() {
         if let Some(config) = rule.left_out(full) {
             out.push(Variant {
                 name: format!("-{}", rule.name),

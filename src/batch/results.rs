@@ -315,9 +315,65 @@ fn migrated<T: serde::de::DeserializeOwned>(body: &str) -> Option<T> {
             {
                 list.retain(|x| !x.as_str().is_some_and(removed));
             }
+            if let Some(planner) = s.pointer_mut("/config/planner") {
+                move_rule_parameters(planner);
+            }
         }
     }
     serde_json::from_value(v).ok()
+}
+
+/// Where each rule's parameter lived before the rules had tables of their own: `(table, key,
+/// rule, key)`, `planner.TABLE.KEY` → `planner.rules.RULE.KEY`.
+const MOVED_PARAMETERS: [(&str, &str, &str, &str); 18] = [
+    ("lines", "quarter_aims", "quarter-aims", "aims"),
+    ("lines", "lid_to_middle", "lid-to-middle", "starts"),
+    ("lines", "lid_down", "lid-down", "starts"),
+    ("lines", "above_chord", "above-chord", "at"),
+    ("lines", "fan_lid", "fan", "lid"),
+    ("lines", "fan_chord", "fan", "chord"),
+    ("lines", "pivot_eps", "pivot", "pivots_eps"),
+    ("lines", "pivot_max_chord_frac", "pivot", "max_chord_frac"),
+    ("lines", "pivot_step_eps", "pivot", "step_eps"),
+    ("lines", "pivot_steps", "pivot", "steps"),
+    ("lines", "pivot_max_rad", "pivot", "max_rad"),
+    // One inset served both families.
+    ("lines", "pivot_lid_inset_eps", "graze", "lid_inset_eps"),
+    ("lines", "pivot_lid_inset_eps", "pivot", "lid_inset_eps"),
+    ("lines", "graze_offsets_eps", "graze", "offsets_eps"),
+    ("motion", "reinserts", "reinsert", "tries"),
+    ("trace", "end_trace_turns_rad", "end-traces", "turns_rad"),
+    ("trace", "hug_rad", "wall-hug", "hug_rad"),
+    (
+        "trace",
+        "tip_rotation_turns_rad",
+        "tip-rotation",
+        "turns_rad",
+    ),
+];
+
+/// Move an earlier version's rule parameters (a header's `planner` settings) into `rules`.
+fn move_rule_parameters(planner: &mut serde_json::Value) {
+    for (table, key, rule, to) in MOVED_PARAMETERS {
+        let Some(v) = planner.get(table).and_then(|t| t.get(key)).cloned() else {
+            continue;
+        };
+        if let Some(rules) = planner
+            .as_object_mut()
+            .map(|p| p.entry("rules").or_insert_with(|| serde_json::json!({})))
+            && let Some(r) = rules.as_object_mut()
+        {
+            let entry = r.entry(rule).or_insert_with(|| serde_json::json!({}));
+            if let Some(e) = entry.as_object_mut() {
+                e.insert(to.to_string(), v);
+            }
+        }
+    }
+    for (table, key, _, _) in MOVED_PARAMETERS {
+        if let Some(t) = planner.get_mut(table).and_then(|t| t.as_object_mut()) {
+            t.remove(key);
+        }
+    }
 }
 
 /// The header line (with its newline).
@@ -411,6 +467,19 @@ mod tests {
             fallbacks,
             &crate::config::Config::default().planner.fallbacks
         );
+        // Before the rules had tables of their own, their parameters sat in `lines`, `trace`
+        // and `motion`: such a header reads into the same settings.
+        let planner = &mut header["settings"][0]["config"]["planner"];
+        planner.as_object_mut().unwrap().remove("rules");
+        planner["lines"]["fan_lid"] = serde_json::json!([0.1, 0.5, 0.9]);
+        planner["lines"]["pivot_lid_inset_eps"] = 0.25.into();
+        planner["trace"]["hug_rad"] = 0.07.into();
+        planner["motion"]["reinserts"] = 2.into();
+        let old = format!("{header}\n{line}\n");
+        let back = parse_results(&old, "old.jsonl").unwrap();
+        let mut want = crate::config::Config::default().planner;
+        want.rules.wall_hug.hug_rad = 0.07;
+        assert_eq!(back.header.unwrap().settings[0].config.planner, want);
         // A name no version ever had is still an error.
         line["found_by"]["fallbacks"]["made-up"] = 0.into();
         let bad = format!("{header}\n{line}\n");

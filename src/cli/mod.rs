@@ -190,13 +190,13 @@ fn run(cli: Cli) -> anyhow::Result<i32> {
 
 /// `pullsense rules`: the registry, one line per rule, or as Markdown.
 fn rules(markdown: bool) {
-    use pullsense::planner::registry::{self, Switch};
+    use pullsense::planner::rules::{self, Switch};
     if markdown {
-        print!("{}", registry::markdown());
+        print!("{}", rules::markdown());
         return;
     }
     println!("{:<24} {:<12} switch", "rule", "part");
-    for r in registry::rules() {
+    for r in rules::rules() {
         let switch = match r.switch {
             Switch::Pass(_) => "planner.passes",
             Switch::Fallback(_) => "planner.fallbacks",

@@ -41,6 +41,30 @@ pub struct ConfigError {
     pub message: String,
 }
 
+/// Where a rule's parameter went when each rule's parameters moved into `[planner.rules.NAME]`.
+fn moved_key(key: &str) -> Option<&'static str> {
+    Some(match key {
+        "quarter_aims" => "[planner.rules.quarter-aims] aims",
+        "lid_to_middle" => "[planner.rules.lid-to-middle] starts",
+        "lid_down" => "[planner.rules.lid-down] starts",
+        "above_chord" => "[planner.rules.above-chord] at",
+        "fan_lid" => "[planner.rules.fan] lid",
+        "fan_chord" => "[planner.rules.fan] chord",
+        "pivot_eps" => "[planner.rules.pivot] pivots_eps",
+        "pivot_max_chord_frac" => "[planner.rules.pivot] max_chord_frac",
+        "pivot_step_eps" => "[planner.rules.pivot] step_eps",
+        "pivot_steps" => "[planner.rules.pivot] steps",
+        "pivot_max_rad" => "[planner.rules.pivot] max_rad",
+        "pivot_lid_inset_eps" => "[planner.rules.pivot] lid_inset_eps",
+        "graze_offsets_eps" => "[planner.rules.graze] offsets_eps",
+        "reinserts" => "[planner.rules.reinsert] tries",
+        "end_trace_turns_rad" => "[planner.rules.end-traces] turns_rad",
+        "hug_rad" => "[planner.rules.wall-hug] hug_rad",
+        "tip_rotation_turns_rad" => "[planner.rules.tip-rotation] turns_rad",
+        _ => return None,
+    })
+}
+
 impl Config {
     /// Parse and validate a configuration; absent fields keep their defaults.
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Config, ConfigError> {
@@ -72,11 +96,17 @@ impl Config {
             } else {
                 "toml-syntax"
             };
+            let moved = message
+                .strip_prefix("unknown field `")
+                .and_then(|r| r.split('`').next())
+                .and_then(moved_key)
+                .map(|to| format!("; it is now `{to}`"))
+                .unwrap_or_default();
             match (rule, key_at(text, line)) {
                 ("field-type", Some(key)) => err(format!(
                     "line {line}: field `{key}`: {message} [rule: {rule}]"
                 )),
-                _ => err(format!("line {line}: {message} [rule: {rule}]")),
+                _ => err(format!("line {line}: {message}{moved} [rule: {rule}]")),
             }
         };
         let cfg: Config = match toml::from_str(text) {
@@ -285,13 +315,24 @@ mod tests {
             .to_string();
         assert!(
             e.starts_with("c.toml: line 3: unknown field `mu_z`")
-                && e.ends_with("[rule: known-keys]"),
+                && e.ends_with("[rule: known-keys]")
+                && !e.contains("it is now"),
             "{e}"
         );
         let e = Config::from_toml_str("[rig]\nmu_k = 0.9\n", "c.toml")
             .unwrap_err()
             .to_string();
         assert!(e.starts_with("c.toml: line 2: field `rig.mu_k`"), "{e}");
+        // A rule's parameter from before the rules had tables of their own says where it went.
+        let e = Config::from_toml_str("[planner.trace]\nhug_rad = 0.1\n", "c.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("c.toml: line 2: unknown field `hug_rad`")
+                && e.contains("it is now `[planner.rules.wall-hug] hug_rad`")
+                && e.ends_with("[rule: known-keys]"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -329,7 +370,8 @@ mod tests {
             "[rig.probe]\nradius_m = 0.005",
             "[planner]\nlean_rad = 2.0",
             "[planner]\npasses = [\"fan\", \"fan\"]",
-            "[planner.lines]\nfan_lid = [2.0]",
+            "[planner.rules.fan]\nlid = [2.0]",
+            "[planner.lines]\nfan_lid = [0.5]",
             "[oracle]\nspacing_m = 1.0",
             "[success]\nmin_coverage = 2.0",
         ];

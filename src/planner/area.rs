@@ -1,7 +1,7 @@
 //! Unknown areas: the `(A, B, posture1, posture2)` records and their orientation rule.
 
 use crate::geometry::{Vec2, cross};
-use crate::probe::{Sensors, TactileContact};
+use crate::probe::{Face, Sensors, TactileContact};
 
 /// A probe posture at the moment a point was found: the end joint and the contact point.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,6 +41,11 @@ impl Posture {
     pub fn tip(s: &Sensors) -> Option<Posture> {
         s.tip().map(|c| Posture::sensed(s, c))
     }
+
+    /// The posture of `s` at its tip contact when the tip is all the probe touches.
+    pub fn tip_alone(s: &Sensors) -> Option<Posture> {
+        Posture::tip(s).filter(|_| s.contacts.iter().all(|c| c.face == Face::Tip))
+    }
 }
 
 /// An unknown area: the contour between `a` (`A`) and `b` (`B`) is not yet known. `posture_a`
@@ -75,6 +80,20 @@ pub enum Destination {
 }
 
 impl Area {
+    /// The posture that found the end towards `dest`; an initial lid's ends have none, so a
+    /// posture straight above the end (in `F`), a probe of `probe_m` away, stands in for it.
+    pub fn end_posture(&self, dest: Destination, probe_m: f64) -> Posture {
+        let (end, p) = match dest {
+            Destination::A => (self.a, self.posture_a),
+            Destination::B => (self.b, self.posture_b),
+        };
+        p.unwrap_or_else(|| {
+            let d = (self.b - self.a).normalize();
+            let up = Vec2::new(-d.y, d.x);
+            Posture::new(end + up * probe_m, end)
+        })
+    }
+
     /// The initial area under a lid `A0 → B0` (free side above when `A0` is left of `B0`).
     pub fn lid(a: Vec2, b: Vec2) -> Area {
         Area {

@@ -49,12 +49,6 @@ pub struct PlannerCounters {
     pub rounded_ends: u64,
     /// Areas dropped because earlier traces already join their ends (see [`super::known`]).
     pub known_closures: u64,
-    /// Areas closed by `flush-close`: a pass met the surface on a short chord.
-    pub flush_closures: u64,
-    /// Tracing motions tried again with the probe tilted after the tip lifted off at once.
-    pub tilted_retries: u64,
-    /// Wall-hugging retries after a side contact at once.
-    pub wall_hugs: u64,
     /// Pass lines not flown because the sensed contour answers them (they meet traced surface
     /// before the area's chord).
     pub answered_lines: u64,

@@ -28,7 +28,7 @@ pub mod naive;
 pub mod primitive_time;
 pub mod reason;
 pub mod regions;
-pub mod registry;
+pub mod rules;
 mod stepper;
 pub mod strategy;
 pub mod tracing;

@@ -25,8 +25,12 @@ fn the_default_is_valid_and_bad_values_are_named() {
     c.passes.push(PassFamily::Fan);
     assert!(c.validate().unwrap_err().contains("planner.passes"));
     let mut c = PlannerConfig::default();
-    c.lines.fan_lid = vec![1.5];
-    assert!(c.validate().unwrap_err().contains("planner.lines.fan_lid"));
+    c.rules.fan.lid = vec![1.5];
+    let e = c.validate().unwrap_err();
+    assert!(
+        e.contains("planner.rules.fan.lid") && e.contains("[rule: fraction]"),
+        "{e}"
+    );
     let mut c = PlannerConfig::default();
     c.motion.divide_frac = 1.0;
     assert!(
@@ -35,17 +39,21 @@ fn the_default_is_valid_and_bad_values_are_named() {
             .contains("planner.motion.divide_frac")
     );
     let mut c = PlannerConfig::default();
-    c.trace.tip_rotation_turns_rad = vec![0.1, 0.0];
+    c.rules.tip_rotation.turns_rad = vec![0.1, 0.0];
     let e = c.validate().unwrap_err();
     assert!(
-        e.contains("planner.trace.tip_rotation_turns_rad") && e.contains("a turn"),
+        e.contains("planner.rules.tip-rotation.turns_rad") && e.contains("a turn"),
         "{e}"
     );
     let mut c = PlannerConfig::default();
-    c.lines.graze_offsets_eps = vec![f64::NAN];
+    c.rules.wall_hug.hug_rad = c.lean_rad;
+    let e = c.validate().unwrap_err();
+    assert!(e.contains("planner.rules.wall-hug.hug_rad"), "{e}");
+    let mut c = PlannerConfig::default();
+    c.rules.graze.offsets_eps = vec![f64::NAN];
     let e = c.validate().unwrap_err();
     assert!(
-        e.contains("planner.lines.graze_offsets_eps") && e.contains("an offset"),
+        e.contains("planner.rules.graze.offsets_eps") && e.contains("an offset"),
         "{e}"
     );
 }

@@ -4,7 +4,7 @@
 use super::super::area::Area;
 use super::super::config::PlannerConfig;
 use super::super::regions::{GRegion, g_region};
-use super::passes::{Acceptance, PassLine};
+use super::super::rules::passes::{Acceptance, PassLine};
 use crate::geometry::{Segment, Vec2, cross, point_in_polygon};
 
 /// The lengths the rules are measured in.

@@ -4,9 +4,9 @@
 
 use super::super::area::{Area, Posture};
 use super::super::regions::swing_limits;
+use super::super::rules::hooks::{Line, Touch};
 use super::super::tracing::{FinalState, final_state};
 use super::Run;
-use super::motion::{Line, Touch};
 use crate::geometry::Segment;
 use crate::probe::Probe as _;
 use crate::probe::{Insertion, MotionEnd, Turn};

@@ -5,12 +5,13 @@
 use super::super::area::{Area, Posture};
 use super::super::config::{Fallback, PassFamily};
 use super::super::known;
+use super::super::rules::passes::{Acceptance, LineContext, PassLine, candidate_lines};
+use super::super::rules::{felt_graze, reinsert};
 use super::Run;
 use super::motion::lid_up;
-use super::passes::{Acceptance, LineContext, PassLine, candidate_lines};
 use crate::geometry::{Segment, angle_of};
 use crate::probe::Probe as _;
-use crate::probe::{Face, Insertion, MotionEnd, Sensors};
+use crate::probe::{Face, Insertion, MotionEnd};
 
 /// What one pass found.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -46,7 +47,7 @@ impl Run<'_> {
     pub(super) fn enter(&mut self, ctx: &LineContext) -> EntryResult {
         let area = ctx.area;
         let mut found = EntryResult::default();
-        for line in candidate_lines(&self.cfg.passes, ctx) {
+        for line in candidate_lines(&self.cfg.passes, ctx, &self.cfg.rules) {
             if self.answered(area, &line) {
                 // The sensed contour already says where this insertion would stop: a line
                 // answered, evidence as good as one flown.
@@ -136,21 +137,13 @@ impl Run<'_> {
         // Fly fast where the tip keeps `slow_zone_m` clear of all it knows of.
         let s = self.probe.sensors();
         let (from, to) = self.clear_span(lid, s.joint_pos + s.probe_dir * l, s.probe_dir, reach);
-        let mut ins = self.probe.insert(Insertion::approach(from, to, reach));
-        let reinserts = if self.cfg.uses(Fallback::Reinsert) {
-            self.cfg.motion.reinserts
+        let first = self.probe.insert(Insertion::approach(from, to, reach));
+        let (ins, reinserted) = if self.cfg.uses(Fallback::Reinsert) {
+            reinsert(&mut self.probe, first, reach, &self.cfg.rules.reinsert)
         } else {
-            0
+            (first, false)
         };
-        let mut reinserted = false;
-        // A touch that did not last (the tip grazed an edge and slipped off): go on inserting.
-        for _ in 0..reinserts {
-            if ins.end != MotionEnd::Contact || self.probe.sensors().in_contact() {
-                break;
-            }
-            ins = self.probe.insert(Insertion::slow(reach));
-            reinserted = true;
-        }
+        let rescued = reinserted.then_some(Fallback::Reinsert);
         if ins.end != MotionEnd::Contact {
             let outcome = match ins.end {
                 MotionEnd::Timeout | MotionEnd::Blocked => self.failed_or_side(ins.end),
@@ -159,35 +152,20 @@ impl Run<'_> {
                     self.side_or_miss()
                 }
             };
-            return (outcome, reinserted.then_some(Fallback::Reinsert));
+            return (outcome, rescued);
         }
         self.evidence.record(None);
-        let rescued = reinserted.then_some(Fallback::Reinsert);
         let s = self.probe.sensors();
         if !s.in_contact() {
             let at_tip = Posture::new(s.joint_pos, s.joint_pos + s.probe_dir * l);
-            if self.cfg.uses(Fallback::FeltGraze) {
-                // The tip met a face at a grazing angle and the preload slid it off: it rests
-                // against the face if a small torque turns the probe one way but not the other.
-                // The contact that stopped the blocked turn must be the tip's: the probe's side
-                // resting on the surface elsewhere blocks a turn as well, with the tip's end
-                // then in free space, off the surface.
-                // That contact is sensed on the surface: the point `W1` records.
-                let free = self.probe.rotation_freedom();
-                let felt = free.blocked.as_ref().and_then(tip_only);
-                if free.ccw_free != free.cw_free
-                    && let Some(felt) = felt
-                {
-                    let touch = Posture {
-                        surface: felt.surface,
-                        ..at_tip
-                    };
-                    return (PassOutcome::Tip(touch), Some(Fallback::FeltGraze));
-                }
+            if self.cfg.uses(Fallback::FeltGraze)
+                && let Some(touch) = felt_graze(&mut self.probe, at_tip)
+            {
+                return (PassOutcome::Tip(touch), Some(Fallback::FeltGraze));
             }
             return (PassOutcome::Grazed(at_tip), rescued);
         }
-        match tip_only(s) {
+        match Posture::tip_alone(s) {
             Some(tip) => (PassOutcome::Tip(tip), rescued),
             None => (self.side_or_miss(), rescued),
         }
@@ -217,9 +195,4 @@ impl Run<'_> {
                 PassOutcome::Side(Posture::sensed(s, c))
             })
     }
-}
-
-/// The tip's posture when the tip is all the probe touches.
-fn tip_only(s: &Sensors) -> Option<Posture> {
-    Posture::tip(s).filter(|_| s.contacts.iter().all(|c| c.face == Face::Tip))
 }

@@ -17,9 +17,7 @@ mod entry;
 mod evidence;
 mod fallbacks;
 mod motion;
-pub mod passes;
 mod push;
-mod rotation;
 mod trace;
 
 use super::area::{Area, Posture};
@@ -28,14 +26,13 @@ use super::counted::CountingProbe;
 use super::exploration::{Exploration, FoundBy};
 use super::known;
 use super::reason::Reason;
-use super::regions::{GRegion, InitialPass, g_region, initial_pass};
+use super::rules::hooks::Rescue;
+use super::rules::passes::{LineContext, entry_of};
 use crate::geometry::{Segment, Vec2};
 use crate::probe::Probe;
 use accept::Scale;
 use bisection::Search;
 use evidence::Evidence;
-use fallbacks::Rescue;
-use passes::{Entry, LineContext};
 
 /// The state of one exploration.
 pub(super) struct Run<'a> {
@@ -251,25 +248,24 @@ impl Run<'_> {
             return;
         }
         let repeat = self.repeats(&area);
-        let Some(entry) = theorem1_entry(&area, lid) else {
+        let Some(entry) = entry_of(&area, lid) else {
             // One posture found both ends and `G` is a segment: unless the probe turns about
             // its tip to a second posture that enters the area, `Area(G) = 0` and there is no
             // other way in (paper 4.2.1). The verdict is geometry's when the turn was not tried
             // or the probe met the surface turning; when the turn's motions failed it is none.
-            match self.rotated_entry(&area, lid) {
+            match self.rotated_entry(&area, lid, stack) {
                 Rescue::Entered(p) => self.enter_at(&area, lid, p, repeat, stack),
                 Rescue::Undecided(reason) => self.undecided(&area, reason),
-                Rescue::Done | Rescue::Nothing => self.w3(&area),
+                Rescue::Closed(_) | Rescue::Done | Rescue::Nothing => self.w3(&area),
             }
             return;
         };
-        let cfg = self.cfg.lines.clone();
         let ctx = LineContext {
             area: &area,
             lid,
             eps: self.scale.eps,
             entry,
-            cfg: &cfg,
+            min_dive: self.cfg.lines.min_dive,
         };
         let before = self.evidence;
         let found = self.enter(&ctx);
@@ -286,7 +282,7 @@ impl Run<'_> {
                 for f in self.cfg.fallbacks.clone() {
                     match self.rescue(f, &area, lid, &found, stack) {
                         Rescue::Nothing => continue,
-                        Rescue::Done => {
+                        Rescue::Closed(_) | Rescue::Done => {
                             self.out.found_by.fallback(f);
                             return;
                         }
@@ -313,11 +309,11 @@ impl Run<'_> {
 
     /// `tip-rotation` where `Area(G) = 0` (when it is in use): `Entered` with the point its
     /// line found, `Undecided` when its motions failed, else `Nothing`.
-    fn rotated_entry(&mut self, area: &Area, lid: Segment) -> Rescue {
+    fn rotated_entry(&mut self, area: &Area, lid: Segment, stack: &mut Vec<Area>) -> Rescue {
         if !self.cfg.uses(Fallback::TipRotation) {
             return Rescue::Nothing;
         }
-        let r = self.tip_rotation(area, lid);
+        let r = self.tip_rotation(area, lid, stack);
         if matches!(r, Rescue::Entered(_)) {
             self.out.found_by.fallback(Fallback::TipRotation);
         }
@@ -347,23 +343,6 @@ impl Run<'_> {
             // Back in the area is out of reach from where the tip is: the points the search
             // found there are known, and the area splits at the latest of them.
             Search::LeftArea(p) => self.split(area, p, stack),
-        }
-    }
-}
-
-/// Theorem 1's line into `area`, or its stand-in when the lid misses `G ∩ V` (the postures
-/// leave it barely above the lid: aim at `AB`'s middle from the lid point nearest to it, and
-/// let the passes decide); `None` when `Area(G) = 0`.
-pub(super) fn theorem1_entry(area: &Area, lid: Segment) -> Option<Entry> {
-    match (initial_pass(area, lid), g_region(area)) {
-        (Some(p), _) => Some(Entry::Theorem1(p)),
-        (None, GRegion::Segment) => None,
-        (None, _) => {
-            let mid = (area.a + area.b) * 0.5;
-            Some(Entry::GvMiss(InitialPass {
-                on_lid: lid.closest_point(mid),
-                aim: mid,
-            }))
         }
     }
 }

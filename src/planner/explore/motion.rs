@@ -1,29 +1,12 @@
 //! Free motion: getting clear of the surface, crossing `F` above the lid, and re-approaching a
 //! known point (the ways between the sensing motions, which sense nothing and push nothing).
 
-use super::super::area::{Area, Destination, Posture, v_side};
+use super::super::area::{Area, Destination, Posture};
+use super::super::rules::hooks::{Line, Touch};
 use super::Run;
-use crate::geometry::{Segment, Vec2, angle_of, turned, unit};
+use crate::geometry::{Segment, Vec2, angle_of, unit};
 use crate::probe::Probe as _;
 use crate::probe::{Insertion, MotionEnd};
-
-/// Which line a re-approach comes in on.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(super) enum Line {
-    /// The line of the posture that found the point: it leads back out of the pit.
-    Own,
-    /// Another line through the point: it may meet the surface anywhere below the lid.
-    Turned,
-}
-
-/// What a re-approach accepts as being back on the point.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(super) enum Touch {
-    /// A tip contact that holds.
-    MustHold,
-    /// Also a touch that did not hold (a face met at a grazing angle).
-    MayGraze,
-}
 
 /// The lid's outward normal (towards `F`).
 pub(super) fn lid_up(lid: Segment) -> Vec2 {
@@ -32,18 +15,10 @@ pub(super) fn lid_up(lid: Segment) -> Vec2 {
 }
 
 impl Run<'_> {
-    /// The posture that found the area's end towards `dest`; an initial lid's ends have none, so
-    /// a posture straight above the end (in `F`) stands in for it.
+    /// The posture that found the area's end towards `dest` (a stand-in above an initial lid's
+    /// end).
     pub(super) fn end_posture(&self, area: &Area, dest: Destination) -> Posture {
-        let (end, p) = match dest {
-            Destination::A => (area.a, area.posture_a),
-            Destination::B => (area.b, area.posture_b),
-        };
-        p.unwrap_or_else(|| {
-            let d = (area.b - area.a).normalize();
-            let up = Vec2::new(-d.y, d.x);
-            Posture::new(end + up * self.probe_m(), end)
-        })
+        area.end_posture(dest, self.probe_m())
     }
 
     /// Move through `F` to put the end joint at `joint` with the probe at `angle`, the probe wholly
@@ -212,15 +187,6 @@ impl Run<'_> {
         let only_tip = s.contacts.iter().all(|c| c.face == crate::probe::Face::Tip);
         ((tip.contact - d.contact).norm() < tol && only_tip).then_some(tip)
     }
-}
-
-/// The sign of the turn of posture `p`'s line about its contact (`p.contact - joint` turned by a
-/// positive angle is counter-clockwise) that moves a probe of length `probe_m`'s joint to the
-/// free side of `area`'s chord: `1.0` or `-1.0`.
-pub(super) fn free_side_turn(area: &Area, p: Posture, probe_m: f64) -> f64 {
-    let t0 = (p.contact - p.joint).normalize();
-    let v = |a: f64| v_side(area.a, area.b, p.contact - turned(t0, a) * probe_m);
-    if v(0.01) >= v(-0.01) { 1.0 } else { -1.0 }
 }
 
 /// The get-clear ladder's retracts, in the order tried: a probe pointing down (`sink`, its

@@ -6,12 +6,11 @@
 use super::super::area::{Area, Destination, Posture};
 use super::super::config::{Fallback, TracingLaw};
 use super::super::exploration::Case;
-use super::super::tracing::{
-    FinalState, TraceChoice, hugging, pulling_directions, pushing_start, tracing_plan,
-};
+use super::super::rules::hooks::{Line, Retry, Touch, TraceEnd};
+use super::super::rules::{tilted_retry, wall_hug};
+use super::super::tracing::{FinalState, TraceChoice, pushing_start, tracing_plan};
 use super::Run;
 use super::cases::{FollowUp, Leg, TraceStop, TraceWatch, classify, follow_up, left_of_way};
-use super::motion::{Line, Touch};
 use crate::geometry::Segment;
 use crate::probe::Probe as _;
 use crate::probe::{Face, Sensors, TraceCommand};
@@ -133,7 +132,7 @@ impl Run<'_> {
         }
         self.out.cases.add(case);
         let last = traced.last;
-        match follow_up(case, leg, &traced, &self.cfg) {
+        match follow_up(case) {
             FollowUp::Done => {}
             FollowUp::Continue => {
                 let TraceStop::Jumped(second) = traced.stop else {
@@ -143,7 +142,7 @@ impl Run<'_> {
                 let s = self.probe.sensors();
                 let on_tip = s.tip().is_some() && s.contacts.iter().all(|c| c.face == Face::Tip);
                 let depth = match leg {
-                    Leg::First | Leg::Tilted | Leg::Hugged | Leg::FromEnd => 0,
+                    Leg::First | Leg::Retried(_) | Leg::FromEnd => 0,
                     Leg::Continued(n) => n,
                 };
                 if on_tip && depth < self.cfg.trace.max_continuations && !self.over_budget() {
@@ -153,44 +152,43 @@ impl Run<'_> {
                     self.push_area(Area::register(dest, second, fin_posture), stack);
                 }
             }
-            FollowUp::TiltedRetry => {
-                if !self.over_budget() {
-                    // Come back to the point with the probe tilted along the pulling direction
-                    // (the tip trailing) and try again (under the pushing law, the follower
-                    // then turns the probe about its tip to lead).
-                    let t = -choice.v;
-                    let back = self.reapproach(lid, d, t, Line::Turned, Touch::MustHold);
-                    if let Some(p) = back {
-                        let (to_b, to_a) = pulling_directions(t, self.cfg.lean_rad);
-                        let again = if dest == Destination::A { to_a } else { to_b };
-                        self.out.counters.tilted_retries += 1;
-                        self.out.found_by.fallback(Fallback::TiltedRetry);
-                        self.trace_leg(area, lid, p, again, stack, Leg::Tilted);
-                        return true;
-                    }
-                }
-                self.push_area(Area::register(dest, last, fin_posture), stack);
-            }
-            FollowUp::WallHug => {
-                if !self.over_budget() {
-                    // The probe lay along the wall: its side met the surface before the tip
-                    // moved. Back to the point as it stood, then pull nearly along the probe.
-                    let t = (d.contact - d.joint).normalize();
-                    if let Some(p) = self.reapproach(lid, d, t, Line::Own, Touch::MustHold) {
-                        let t = (p.contact - p.joint).normalize();
-                        let again = hugging(choice, t, self.cfg.trace.hug_rad);
-                        self.out.counters.wall_hugs += 1;
-                        self.out.found_by.fallback(Fallback::WallHug);
-                        self.trace_leg(area, lid, p, again, stack, Leg::Hugged);
-                        return true;
-                    }
-                }
-                self.push_area(Area::register(dest, last, fin_posture), stack);
-            }
             FollowUp::RegisterRest => {
+                let end = TraceEnd {
+                    case,
+                    first: leg == Leg::First,
+                    lifted_at_once: traced.lifted_at_once(),
+                    jump_at_lid_end: traced.jump_at_lid_end,
+                    pulling: self.cfg.tracing_law == TracingLaw::Pulling,
+                    start: d,
+                    choice,
+                    dest,
+                };
+                if let Some((rule, retry)) = self.retry_within_trace(&end)
+                    && !self.over_budget()
+                    && let Some(p) =
+                        self.reapproach(lid, retry.from, retry.t, retry.line, retry.touch)
+                {
+                    let again = retry.direction.choice(self.cfg.lean_rad, p);
+                    self.out.found_by.fallback(rule);
+                    self.trace_leg(area, lid, p, again, stack, Leg::Retried(rule));
+                    return true;
+                }
                 self.push_area(Area::register(dest, last, fin_posture), stack);
             }
         }
         true
+    }
+
+    /// The retries within a trace in use, in the configured order: the first that applies to
+    /// `end`, with its rule.
+    fn retry_within_trace(&self, end: &TraceEnd) -> Option<(Fallback, Retry)> {
+        self.cfg.fallbacks.iter().find_map(|&f| {
+            let retry = match f {
+                Fallback::TiltedRetry => tilted_retry(end),
+                Fallback::WallHug => wall_hug(end, &self.cfg.rules.wall_hug),
+                _ => None,
+            };
+            retry.map(|r| (f, r))
+        })
     }
 }

@@ -14,10 +14,8 @@ use crate::probe::{Face, Sensors, TraceControl};
 pub(super) enum Leg {
     /// The first, from the local concave point.
     First,
-    /// The retry with the probe tilted along the pulling direction, after a lift-off at once.
-    Tilted,
-    /// The retry with the joint moving nearly along the probe, after a side contact at once.
-    Hugged,
+    /// A retry within the trace, by the rule named (`tilted-retry`, `wall-hug`).
+    Retried(Fallback),
     /// The `n`-th continuation after a Case 2-1 jump.
     Continued(usize),
     /// From an end of an area no pass reached, towards the other end.
@@ -280,42 +278,23 @@ pub(super) fn classify(traced: &Traced, area: &Area, scale: &Scale) -> Case {
     }
 }
 
-/// What follows a case.
+/// What follows a case, by the paper.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) enum FollowUp {
     /// Case 1: the stretch is known to `P_fin`; nothing is left.
     Done,
     /// Case 2-1: register `(P1st, P2nd)` and keep tracing from `P2nd`.
     Continue,
-    /// Come back with the probe tilted along the pulling direction and trace again.
-    TiltedRetry,
-    /// Come back to the point as the probe stood and trace again hugging the wall.
-    WallHug,
-    /// Register `(here, P_fin)`: the rest of the way stays unknown.
+    /// Register `(here, P_fin)`: the rest of the way stays unknown (unless a retry within the
+    /// trace, a rule of `planner/rules/`, tries again first).
     RegisterRest,
 }
 
-/// The policy after a case: the paper's (register, continue), and the tilted retry of a first
-/// trace whose tip lifted off at once (the probe stood near the surface's normal, where no
-/// pulling direction keeps it down).
-pub(super) fn follow_up(case: Case, leg: Leg, traced: &Traced, cfg: &PlannerConfig) -> FollowUp {
+/// The paper's policy after a case: register, or continue.
+pub(super) fn follow_up(case: Case) -> FollowUp {
     match case {
         Case::Reached => FollowUp::Done,
         Case::JumpInside => FollowUp::Continue,
-        Case::LeftFree
-            if leg == Leg::First && traced.lifted_at_once() && cfg.uses(Fallback::TiltedRetry) =>
-        {
-            FollowUp::TiltedRetry
-        }
-        Case::JumpOutside
-            if leg == Leg::First
-                && traced.lifted_at_once()
-                && traced.jump_at_lid_end
-                && cfg.tracing_law == TracingLaw::Pulling
-                && cfg.uses(Fallback::WallHug) =>
-        {
-            FollowUp::WallHug
-        }
         Case::JumpOutside | Case::LeftFree | Case::Pushing | Case::Stalled => {
             FollowUp::RegisterRest
         }

@@ -1,8 +1,29 @@
 //! The tracing cases' watch, classification and follow-up on hand-made samples.
 
+use super::super::super::rules::hooks::TraceEnd;
+use super::super::super::rules::{tilted_retry, wall_hug};
+use super::super::super::tracing::TraceChoice;
 use super::*;
 use crate::geometry::v2;
 use crate::probe::TactileContact;
+
+/// How a first trace from a probe pointing straight down ended, for the retries within a trace.
+fn trace_end(case: Case, first: bool, t: &Traced) -> TraceEnd {
+    TraceEnd {
+        case,
+        first,
+        lifted_at_once: t.lifted_at_once(),
+        jump_at_lid_end: t.jump_at_lid_end,
+        pulling: true,
+        start: Posture::new(v2(0.0, 0.0), v2(0.0, -0.12)),
+        choice: TraceChoice {
+            v: v2(1.0, 0.0),
+            torque_sign: 1.0,
+            dest: Destination::A,
+        },
+        dest: Destination::A,
+    }
+}
 
 const EPS: f64 = 0.002;
 
@@ -81,10 +102,7 @@ fn case_1_reaching_p_fin() {
     assert_eq!(t.stop, TraceStop::Reached);
     assert_eq!(*t.line.last().unwrap(), v2(-0.05, -0.1));
     assert_eq!(classify(&t, &area(), &scale()), Case::Reached);
-    assert_eq!(
-        follow_up(Case::Reached, Leg::First, &t, &PlannerConfig::default()),
-        FollowUp::Done
-    );
+    assert_eq!(follow_up(Case::Reached), FollowUp::Done);
 }
 
 #[test]
@@ -142,10 +160,7 @@ fn case_2_1_and_2_2_jumps_inside_and_outside() {
     assert_eq!(n, 6);
     assert!(matches!(t.stop, TraceStop::Jumped(_)));
     assert_eq!(classify(&t, &area(), &scale()), Case::JumpInside);
-    assert_eq!(
-        follow_up(Case::JumpInside, Leg::First, &t, &PlannerConfig::default()),
-        FollowUp::Continue
-    );
+    assert_eq!(follow_up(Case::JumpInside), FollowUp::Continue);
     // ... or the probe's side touches above the chord (outside the area).
     let mut s: Vec<Sensors> = (0..5).map(|i| tip_at(-0.001 * i as f64, -0.12)).collect();
     s.push(sample(v2(-0.005, 0.0), &[(0.05, Face::Left)]));
@@ -187,20 +202,11 @@ fn case_2_3_a_lasting_loss_but_not_a_brief_one() {
     assert_eq!((t.stop, n), (TraceStop::Lost, 21));
     assert_eq!(classify(&t, &area(), &scale()), Case::LeftFree);
     assert!(t.lifted_at_once());
-    let cfg = PlannerConfig::default();
-    assert_eq!(
-        follow_up(Case::LeftFree, Leg::First, &t, &cfg),
-        FollowUp::TiltedRetry
-    );
-    assert_eq!(
-        follow_up(Case::LeftFree, Leg::Tilted, &t, &cfg),
-        FollowUp::RegisterRest
-    );
-    let off = cfg.without_fallback(Fallback::TiltedRetry);
-    assert_eq!(
-        follow_up(Case::LeftFree, Leg::First, &t, &off),
-        FollowUp::RegisterRest
-    );
+    // The paper registers the rest; the tilted retry tries again first, after a first trace only.
+    assert_eq!(follow_up(Case::LeftFree), FollowUp::RegisterRest);
+    let retry = tilted_retry(&trace_end(Case::LeftFree, true, &t)).expect("tilted");
+    assert_eq!(retry.t, v2(-1.0, 0.0));
+    assert_eq!(tilted_retry(&trace_end(Case::LeftFree, false, &t)), None);
 }
 
 #[test]
@@ -317,34 +323,32 @@ fn a_jump_to_a_lid_end_is_outside_every_area() {
 
 #[test]
 fn a_side_contact_at_once_at_a_lid_end_is_retried_hugging_the_wall() {
-    let cfg = PlannerConfig::default();
     // The probe's side meets the lid's end at once: the wall-hug retry.
     let s = sample(v2(0.0, 0.0), &[(0.0, Face::Left)]);
     let mut at_end = s.clone();
     at_end.joint_pos = v2(-0.2, 0.0);
-    let (t, _) = run(watch(), &[at_end.clone()]);
+    let (t, _) = run(watch(), &[at_end]);
     assert!(t.lifted_at_once() && t.jump_at_lid_end);
     assert_eq!(classify(&t, &area(), &scale()), Case::JumpOutside);
+    assert_eq!(follow_up(Case::JumpOutside), FollowUp::RegisterRest);
+    let hug = super::super::super::rules::RulesConfig::default().wall_hug;
+    assert!(wall_hug(&trace_end(Case::JumpOutside, true, &t), &hug).is_some());
     assert_eq!(
-        follow_up(Case::JumpOutside, Leg::First, &t, &cfg),
-        FollowUp::WallHug
+        wall_hug(&trace_end(Case::JumpOutside, false, &t), &hug),
+        None
     );
-    assert_eq!(
-        follow_up(Case::JumpOutside, Leg::Hugged, &t, &cfg),
-        FollowUp::RegisterRest
-    );
+    // Not under the pushing law.
+    let pushing = TraceEnd {
+        pulling: false,
+        ..trace_end(Case::JumpOutside, true, &t)
+    };
+    assert_eq!(wall_hug(&pushing, &hug), None);
     // Elsewhere, or after tracing something, the rest is registered as before.
     let (t, _) = run(watch(), &[s]);
     assert!(t.lifted_at_once() && !t.jump_at_lid_end);
     assert_eq!(
-        follow_up(Case::JumpOutside, Leg::First, &t, &cfg),
-        FollowUp::RegisterRest
-    );
-    let off = cfg.without_fallback(Fallback::WallHug);
-    let (t, _) = run(watch(), &[at_end]);
-    assert_eq!(
-        follow_up(Case::JumpOutside, Leg::First, &t, &off),
-        FollowUp::RegisterRest
+        wall_hug(&trace_end(Case::JumpOutside, true, &t), &hug),
+        None
     );
 }
 
@@ -357,8 +361,5 @@ fn case_4_a_motion_that_ended_by_itself() {
     // Points are kept a quarter eps apart: five samples 1 mm apart are five points.
     assert_eq!(t.line.len(), 5);
     assert_eq!(classify(&t, &area(), &scale()), Case::Stalled);
-    assert_eq!(
-        follow_up(Case::Stalled, Leg::First, &t, &PlannerConfig::default()),
-        FollowUp::RegisterRest
-    );
+    assert_eq!(follow_up(Case::Stalled), FollowUp::RegisterRest);
 }

@@ -1,17 +1,177 @@
-//! The registry of the planner's rules: every rule beyond the paper's loop, declared once, with
-//! what it does, why it exists, where it lives and how it is switched off (or why it cannot be).
+//! The planner's rules beyond the paper's loop, one file each, and their registry: the names the
+//! configuration and the records use ([`PassFamily`], [`Fallback`]), what each rule does, why it
+//! exists, where it lives and how it is switched off (or why it cannot be), and each rule's own
+//! parameters (`[planner.rules.NAME]`, [`RulesConfig`]).
 //!
-//! The configuration's names ([`PassFamily`], [`Fallback`]), `found_by`, the ablation's variants
-//! and the rule list in `docs/rules.md` ([`markdown`], printed by `pullsense rules --markdown`)
-//! all come from here. A pass family or fallback without an entry does not compile (the entries
-//! are exhaustive matches); a rule that is always on names the reason it cannot be off.
+//! The configuration's names, `found_by`, the ablation's variants and the rule list in
+//! `docs/rules.md` ([`markdown`], printed by `pullsense rules --markdown`) all come from here. A
+//! pass family or fallback without a file does not compile (the entries are exhaustive matches);
+//! a rule that is always on (`always_on.rs`) names the reason it cannot be off.
+//!
+//! A rule sees only what its hook hands it ([`hooks`]): a pass family the area, the lid and `eps`;
+//! a fallback the probe (sensors and primitives) and a few of the loop's motions
+//! ([`hooks::Motions`]), never the run's state. This folder never imports `explore`.
 
-mod core_rules;
-mod fallbacks;
-mod passes;
+mod above_chord;
+mod always_on;
+mod config;
+mod end_traces;
+mod fan;
+mod felt_graze;
+mod flush_close;
+mod graze;
+mod gv_miss;
+pub mod hooks;
+mod lid_down;
+mod lid_to_middle;
+mod list;
+pub mod passes;
+mod pivot;
+mod quarter_aims;
+mod reinsert;
+mod theorem1;
+mod tilted_retry;
+mod tip_rotation;
+mod wall_hug;
 
-use super::config::{AreaOrder, Fallback, PassFamily, PlannerConfig};
-use std::fmt::Write;
+pub use config::{Invalid, RulesConfig};
+use config::{fractions, positive, positives};
+pub use end_traces::end_traces;
+pub use felt_graze::felt_graze;
+pub use flush_close::flush_close;
+pub use list::markdown;
+pub use reinsert::reinsert;
+pub use tilted_retry::tilted_retry;
+pub use tip_rotation::tip_rotation;
+pub use wall_hug::wall_hug;
+
+use super::config::{AreaOrder, PlannerConfig};
+use serde::{Deserialize, Serialize};
+
+/// A rule's entry in the registry: what it does, why, where (each rule file has one).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Info {
+    /// What it does.
+    pub what: &'static str,
+    /// Why it exists: the failure it answers.
+    pub why: &'static str,
+    /// Where it lives in the source.
+    pub location: &'static str,
+}
+
+/// A closed set of named rules, declared once: the enum (serde names and the order its values
+/// sort in), `ALL` (every rule, in the default order) and `name()` all come from one list.
+macro_rules! named_rules {
+    ($(#[$m:meta])* pub enum $T:ident { $($(#[$vm:meta])* $V:ident => $name:literal,)+ }) => {
+        $(#[$m])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+        pub enum $T {
+            $($(#[$vm])* #[serde(rename = $name)] $V,)+
+        }
+
+        impl $T {
+            /// Every one, in the default order.
+            pub const ALL: [$T; [$($name),+].len()] = [$($T::$V),+];
+
+            /// The name used in configs and records.
+            pub fn name(self) -> &'static str {
+                match self {
+                    $($T::$V => $name,)+
+                }
+            }
+        }
+    };
+}
+
+named_rules! {
+    /// A family of insertion lines tried when entering an area ([`passes`]).
+    pub enum PassFamily {
+        /// Theorem 1's line: through the middle of `lid ∩ G ∩ V` towards the middle of `AB`.
+        Theorem1 => "theorem1",
+        /// When the lid misses `G ∩ V`: from the lid point nearest `AB`'s middle towards it.
+        GvMiss => "gv-miss",
+        /// From Theorem 1's lid point towards the quarter points of `AB`.
+        QuarterAims => "quarter-aims",
+        /// From points spread along the lid towards `AB`'s middle.
+        LidToMiddle => "lid-to-middle",
+        /// Straight in (along the lid's inward normal) from points of the lid.
+        LidDown => "lid-down",
+        /// Straight in above points of the area's own chord.
+        AboveChord => "above-chord",
+        /// A fan of lines from across the lid through points all along `AB`.
+        Fan => "fan",
+        /// Lines turned about chord points next to each end (the pivot ladder).
+        Pivot => "pivot",
+        /// Lines that graze two known corners: from just inside a lid end, past an area end on the
+        /// area's side (the deepest lines into a pocket behind that end).
+        Graze => "graze",
+    }
+}
+
+named_rules! {
+    /// A rule that rescues an area (or a motion) when the passes alone would not.
+    pub enum Fallback {
+        /// Inside a pass: insert again when the first touch did not hold (the tip slipped off).
+        Reinsert => "reinsert",
+        /// Inside a pass: a touch that slid off even after the reinserts is a tip contact when the
+        /// rotation-freedom probe finds one side blocked (the tip rests against a face it met at a
+        /// grazing angle, without the preload holding it there).
+        FeltGraze => "felt-graze",
+        /// Before a `W3` verdict on an area whose chord is shorter than two `eps`: a pass's tip
+        /// touched the surface on the chord's middle half, so the contour lies along the chord
+        /// there; the area is closed like a `W2` area.
+        FlushClose => "flush-close",
+        /// Before a `W3` verdict: trace from each end's posture towards the other end.
+        EndTraces => "end-traces",
+        /// Before a `W3` verdict on an area whose two ends one probe posture found (its tip on one,
+        /// its side along the other), or when `Area(G) = 0`: the paper's second posture
+        /// (Definition 1). The probe turns about its tip, joint to the free side, by the widest of
+        /// `trace.tip_rotation_turns_rad` it reaches; Theorem 1's line of the `G` that makes is
+        /// flown. No turn reached: `Area(G) = 0` stands if the turn met the surface or the arm
+        /// cannot take the posture; a turn whose moves failed leaves the area unknown.
+        TipRotation => "tip-rotation",
+        /// Inside tracing: a trace whose tip lifted off at once is tried again with the probe tilted.
+        TiltedRetry => "tilted-retry",
+        /// Inside tracing: a first trace whose probe's side met the surface at once (the probe lay
+        /// along a wall) is tried again from the same point with the joint moving nearly along the
+        /// probe, turned `trace.hug_rad` away from the side the tip is pressed to.
+        WallHug => "wall-hug",
+    }
+}
+
+impl PassFamily {
+    /// The registry's entry for the family (one file of this folder each).
+    pub fn rule(self) -> Rule {
+        let info = match self {
+            PassFamily::Theorem1 => theorem1::INFO,
+            PassFamily::GvMiss => gv_miss::INFO,
+            PassFamily::QuarterAims => quarter_aims::INFO,
+            PassFamily::LidToMiddle => lid_to_middle::INFO,
+            PassFamily::LidDown => lid_down::INFO,
+            PassFamily::AboveChord => above_chord::INFO,
+            PassFamily::Fan => fan::INFO,
+            PassFamily::Pivot => pivot::INFO,
+            PassFamily::Graze => graze::INFO,
+        };
+        Rule::of(self.name(), Group::Passes, info, Switch::Pass(self))
+    }
+}
+
+impl Fallback {
+    /// The registry's entry for the fallback (one file of this folder each).
+    pub fn rule(self) -> Rule {
+        let info = match self {
+            Fallback::Reinsert => reinsert::INFO,
+            Fallback::FeltGraze => felt_graze::INFO,
+            Fallback::FlushClose => flush_close::INFO,
+            Fallback::EndTraces => end_traces::INFO,
+            Fallback::TipRotation => tip_rotation::INFO,
+            Fallback::TiltedRetry => tilted_retry::INFO,
+            Fallback::WallHug => wall_hug::INFO,
+        };
+        Rule::of(self.name(), Group::Fallbacks, info, Switch::Fallback(self))
+    }
+}
 
 /// The part of the loop a rule belongs to (the sections of the rule list).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -76,13 +236,13 @@ impl Group {
     }
 
     /// What the section says before its rules.
-    fn intro(self) -> &'static str {
+    pub(super) fn intro(self) -> &'static str {
         match self {
             Group::Passes => {
                 "Tried in the order of `planner.passes` until one line finds a new point of the \
                  area. Each family is a pure generator of lines from the area, the lid and `eps` \
-                 (`explore/passes.rs`, unit-tested there), flown by `explore/entry.rs` \
-                 `Run::enter`. A line whose sine with the lid is below `lines.min_dive` (0.1) is \
+                 (one file of `planner/rules/` each, unit-tested in `rules/passes.rs`), flown by \
+                 `explore/entry.rs` `Run::enter`. A line whose sine with the lid is below `lines.min_dive` (0.1) is \
                  not flown: it would lay the probe along the shoulders."
             }
             Group::Fallbacks => {
@@ -90,7 +250,7 @@ impl Group {
                  `tip-rotation` are tried in this order when no pass entered an area (the first \
                  that deals with it ends the search; only then is the area `W3`, and only on \
                  evidence); `tilted-retry` and `wall-hug` act inside tracing. Each is one file of \
-                 `explore/rules/`."
+                 `planner/rules/`, its parameters in `[planner.rules.NAME]`."
             }
             Group::Acceptance => {
                 "`explore/accept.rs` (`Scale`) decides whether a sensed point is a new point of an \
@@ -160,6 +320,18 @@ pub struct Rule {
 }
 
 impl Rule {
+    fn of(name: &'static str, group: Group, info: Info, switch: Switch) -> Rule {
+        Rule {
+            name,
+            title: name,
+            group,
+            what: info.what,
+            why: info.why,
+            location: info.location,
+            switch,
+        }
+    }
+
     /// Whether a run can leave it out (`pullsense ablate` has a variant for it).
     pub fn switchable(&self) -> bool {
         matches!(
@@ -187,9 +359,9 @@ impl Rule {
 /// Every rule, in the order of the rule list: the pass families and the fallbacks in their
 /// default order, then the rest by group.
 pub fn rules() -> Vec<Rule> {
-    let mut all: Vec<Rule> = PassFamily::ALL.iter().map(|&p| passes::rule(p)).collect();
-    all.extend(Fallback::ALL.iter().map(|&f| fallbacks::rule(f)));
-    all.extend(core_rules::RULES.iter().copied());
+    let mut all: Vec<Rule> = PassFamily::ALL.iter().map(|&p| p.rule()).collect();
+    all.extend(Fallback::ALL.iter().map(|&f| f.rule()));
+    all.extend(always_on::RULES.iter().copied());
     all
 }
 
@@ -198,96 +370,10 @@ pub fn find(name: &str) -> Option<Rule> {
     rules().into_iter().find(|r| r.name == name)
 }
 
-/// The rule list as Markdown (`docs/rules.md`).
-pub fn markdown() -> String {
-    let mut s = String::new();
-    let intro = wrap(
-        "Every rule of the planner beyond the paper's loop, from the registry in \
-         `src/planner/registry/` (`pullsense rules --markdown` prints this file; a test fails \
-         when it is out of date). A pass family left out of `planner.passes` or a fallback left \
-         out of `planner.fallbacks` is switched off, an ablation (`pullsense ablate`, which has \
-         a variant for every switchable rule of the planner's own); an unknown name is a configuration error. The run \
-         record's `found_by` counts, per name, the areas each family entered and each fallback \
-         rescued. A rule that is always on says why it cannot be off. The paper's own parts are \
-         in [algorithm.md](algorithm.md).",
-        "",
-    );
-    let _ = writeln!(s, "# The planner's rules\n\n{intro}");
-    let all = rules();
-    for (i, g) in Group::ALL.iter().enumerate() {
-        let _ = writeln!(s, "\n## {}. {}\n", i + 1, g.title());
-        if !g.intro().is_empty() {
-            let _ = writeln!(s, "{}\n", wrap(g.intro(), ""));
-        }
-        for r in all.iter().filter(|r| r.group == *g) {
-            let head = if r.switchable() && r.name == r.title {
-                format!("`{}`", r.name)
-            } else if r.title == r.name {
-                r.name.to_string()
-            } else {
-                format!("{} (`{}`)", r.title, r.name)
-            };
-            let _ = writeln!(s, "### {head}\n");
-            let _ = writeln!(s, "{}", wrap(&format!("- **What**: {}", r.what), "  "));
-            let _ = writeln!(s, "{}", wrap(&format!("- **Why**: {}", r.why), "  "));
-            let _ = writeln!(s, "{}", wrap(&format!("- **Where**: {}", r.location), "  "));
-            let switch = match r.switch {
-                Switch::Pass(p) => format!(
-                    "`planner.passes` entry `{}`; measured: row `{}` of the ablation table in \
-                     [results](results.md#ablation).",
-                    p.name(),
-                    p.name()
-                ),
-                Switch::Fallback(f) => format!(
-                    "`planner.fallbacks` entry `{}`; measured: row `{}` of the ablation table in \
-                     [results](results.md#ablation).",
-                    f.name(),
-                    f.name()
-                ),
-                Switch::Setting(Setting::LatestFirst) => format!(
-                    "`{}`; measured: row `widest-first` of the ablation table in \
-                     [results](results.md#ablation).",
-                    Setting::LatestFirst.text()
-                ),
-                Switch::Setting(setting) => {
-                    format!("`{}` (a rig setting: no ablation row).", setting.text())
-                }
-                Switch::Core(reason) => format!("none, part of the core: {reason}"),
-                Switch::Rig => "none: a rule of the rig's primitives, part of what the \
-                                primitive means (see physics.md)."
-                    .to_string(),
-            };
-            let _ = writeln!(s, "{}\n", wrap(&format!("- **Switch**: {switch}"), "  "));
-        }
-    }
-    s.truncate(s.trim_end().len());
-    s.push('\n');
-    s
-}
-
-/// `text` wrapped at 100 columns, later lines indented by `indent`.
-fn wrap(text: &str, indent: &str) -> String {
-    let mut out = String::new();
-    let mut line = String::new();
-    for word in text.split_whitespace() {
-        if !line.is_empty() && line.len() + 1 + word.len() > 100 {
-            out.push_str(&line);
-            out.push('\n');
-            line = format!("{indent}{word}");
-        } else {
-            if !line.is_empty() && line != indent {
-                line.push(' ');
-            }
-            line.push_str(word);
-        }
-    }
-    out.push_str(&line);
-    out
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use list::wrap;
 
     #[test]
     fn every_rule_has_one_unique_name_and_its_texts() {

@@ -1,0 +1,167 @@
+//! What the loop hands a rule, and what a rule hands back: the hook points' narrow contexts.
+//!
+//! - Inside a pass (`reinsert`, `felt-graze`): the probe alone, its sensors and primitives.
+//! - Before a `W3` verdict (`flush-close`, `end-traces`, `tip-rotation`): the area, the lid, and
+//!   [`Motions`], the few motions of the loop a rule may fly (a re-approach, a pass line, a trace
+//!   again) with the evidence and budget they count against; a [`Rescue`] back.
+//! - Inside tracing (`tilted-retry`, `wall-hug`): how a trace ended ([`TraceEnd`]); a [`Retry`]
+//!   back, which the loop flies.
+//!
+//! No hook gets the run's state (the sensed sets, the queue of areas, the counters).
+
+use super::super::area::{Area, Destination, Posture, v_side};
+use super::super::exploration::Case;
+use super::super::reason::Reason;
+use super::super::tracing::{TraceChoice, hugging, pulling_directions};
+use super::passes::PassLine;
+use crate::geometry::{Vec2, turned};
+use crate::probe::{MotionEnd, Probe};
+
+/// Which line a re-approach comes in on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Line {
+    /// The line of the posture that found the point: it leads back out of the pit.
+    Own,
+    /// Another line through the point: it may meet the surface anywhere below the lid.
+    Turned,
+}
+
+/// What a re-approach accepts as being back on the point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Touch {
+    /// A tip contact that holds.
+    MustHold,
+    /// Also a touch that did not hold (a face met at a grazing angle).
+    MayGraze,
+}
+
+/// What a fallback made of an area no pass entered.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Rescue {
+    /// A point to enter the area from, as a pass would have given.
+    Entered(Posture),
+    /// The area is closed like a `W2` area at this touch (which joins `W1`).
+    Closed(Posture),
+    /// The area was dealt with (traced into).
+    Done,
+    /// Nothing: the next fallback, or the `W3` verdict.
+    Nothing,
+    /// The motions that should have decided the area failed (or a budget ran out): it stays
+    /// unknown for this reason.
+    Undecided(Reason),
+}
+
+/// How a rule's trace goes on from where its re-approach put the tip.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Direction {
+    /// Pull (Theorem 4) at the planner's lean from the probe direction `t`, towards `dest`.
+    Pull {
+        /// The probe direction the pulling directions are taken from.
+        t: Vec2,
+        /// Where the trace heads.
+        dest: Destination,
+    },
+    /// [`crate::planner::tracing::hugging`]: `choice`'s torque and destination, the joint
+    /// `hug_rad` off the re-approached probe's line.
+    Hug {
+        /// The pulling choice hugged.
+        choice: TraceChoice,
+        /// Radians off the probe's line.
+        hug_rad: f64,
+    },
+}
+
+impl Direction {
+    /// The tracing choice, at the planner's `lean_rad`, from `p`, the posture the re-approach
+    /// put the tip back in.
+    pub fn choice(self, lean_rad: f64, p: Posture) -> TraceChoice {
+        match self {
+            Direction::Pull { t, dest } => {
+                let (to_b, to_a) = pulling_directions(t, lean_rad);
+                if dest == Destination::A { to_a } else { to_b }
+            }
+            Direction::Hug { choice, hug_rad } => {
+                hugging(choice, (p.contact - p.joint).normalize(), hug_rad)
+            }
+        }
+    }
+}
+
+/// A trace tried again: come back to `from` with the probe along `t` (on `line`, accepting
+/// `touch`), then trace in `direction`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Retry {
+    /// The point to come back to.
+    pub from: Posture,
+    /// The probe's direction on the way in.
+    pub t: Vec2,
+    /// Which line that is.
+    pub line: Line,
+    /// What counts as back on the point.
+    pub touch: Touch,
+    /// How the trace goes on.
+    pub direction: Direction,
+}
+
+/// How the first trace of a tracing motion ended, as the retries within a trace see it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TraceEnd {
+    /// The paper's case.
+    pub case: Case,
+    /// Whether it was the motion's first trace (not a continuation or a retry).
+    pub first: bool,
+    /// Whether the tip lifted off (or the side met the surface) before it moved.
+    pub lifted_at_once: bool,
+    /// Whether its jump landed at a lid end.
+    pub jump_at_lid_end: bool,
+    /// Whether the tracing law is pulling (not the pushing twin).
+    pub pulling: bool,
+    /// The posture it started from.
+    pub start: Posture,
+    /// The direction it was driven in.
+    pub choice: TraceChoice,
+    /// Where it headed.
+    pub dest: Destination,
+}
+
+/// The loop's motions a fallback before a `W3` verdict may fly, and what they count against.
+pub trait Motions {
+    /// A point in the evidence of the area's search (see [`Motions::drive_failure_since`]).
+    type Mark: Copy;
+    /// The probe: sensors and primitives.
+    fn probe(&mut self) -> &mut dyn Probe;
+    /// The world's smoothness scale, metres.
+    fn eps(&self) -> f64;
+    /// Where the evidence stands now.
+    fn mark(&self) -> Self::Mark;
+    /// Count a motion flown for the area's verdict, failed as `end` (`Timeout`, `Blocked`) or
+    /// not (`None`).
+    fn flown(&mut self, failed: Option<MotionEnd>);
+    /// The commonest way the motions since `mark` failed to drive, if that is why they told
+    /// nothing.
+    fn drive_failure_since(&self, mark: Self::Mark) -> Option<Reason>;
+    /// The budget that has run out, if one has.
+    fn budget(&self) -> Option<Reason>;
+    /// Whether the arm can put its end joint at `joint`.
+    fn within_reach(&self, joint: Vec2) -> bool;
+    /// Put the tip back on `p`'s point with the probe along `t`; the posture it landed in.
+    fn reapproach(&mut self, p: Posture, t: Vec2, line: Line, touch: Touch) -> Option<Posture>;
+    /// Fly `line` as a pass into `area`: its tip contact if it counts as a new point of the
+    /// area.
+    fn enters(&mut self, area: &Area, line: &PassLine) -> Option<Posture>;
+    /// Fly `retry`'s re-approach and, if it put the tip back, trace on from there inside `area`
+    /// (a trace from an end): whether that trace gained anything, `None` when the re-approach
+    /// failed.
+    fn trace_from_end(&mut self, area: &Area, retry: Retry) -> Option<bool>;
+    /// Count a tip rotation that turned (`true`) or could not turn (`false`).
+    fn count_tip_rotation(&mut self, turned: bool);
+}
+
+/// The sign of the turn of posture `p`'s line about its contact (`p.contact - joint` turned by a
+/// positive angle is counter-clockwise) that moves a probe of length `probe_m`'s joint to the
+/// free side of `area`'s chord: `1.0` or `-1.0`.
+pub fn free_side_turn(area: &Area, p: Posture, probe_m: f64) -> f64 {
+    let t0 = (p.contact - p.joint).normalize();
+    let v = |a: f64| v_side(area.a, area.b, p.contact - turned(t0, a) * probe_m);
+    if v(0.01) >= v(-0.01) { 1.0 } else { -1.0 }
+}
