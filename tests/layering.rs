@@ -470,3 +470,20 @@ fn only_the_cli_touches_files() {
         }
     }
 }
+
+#[test]
+fn the_rules_never_reach_into_the_loop() {
+    // A rule sees what its hook hands it (`planner::rules::hooks`), never the run's state: no
+    // file of `planner/rules/` names the loop's module.
+    let mut files = 0;
+    for (module, file, code) in sources() {
+        if module.len() >= 2 && module[0] == "planner" && module[1] == "rules" {
+            files += 1;
+            assert!(
+                !code.contains("explore"),
+                "{file} names the exploration loop"
+            );
+        }
+    }
+    assert!(files >= 16, "one file per rule: {files}");
+}

@@ -89,10 +89,33 @@ impl Motions for AreaMotions<'_, '_> {
 }
 
 impl Run<'_> {
+    /// The fallbacks in use, in the configured order, on an area no pass entered: the first
+    /// that does not return `Nothing` ends the search (and counts in `found_by`, unless it left
+    /// the area undecided).
+    pub(super) fn before_w3(
+        &mut self,
+        area: &Area,
+        lid: Segment,
+        entry: &EntryResult,
+        stack: &mut Vec<Area>,
+    ) -> Rescue {
+        for f in self.cfg.fallbacks.clone() {
+            match self.rescue(f, area, lid, entry, stack) {
+                Rescue::Nothing => continue,
+                Rescue::Undecided(reason) => return Rescue::Undecided(reason),
+                r => {
+                    self.out.found_by.fallback(f);
+                    return r;
+                }
+            }
+        }
+        Rescue::Nothing
+    }
+
     /// Run the fallback `f` on an area the passes did not enter (`Nothing` for those that act
     /// inside a pass or a trace). A `Closed` area is closed here: its touch joins `W1`, the area
     /// `W2`.
-    pub(super) fn rescue(
+    fn rescue(
         &mut self,
         f: Fallback,
         area: &Area,

@@ -149,7 +149,7 @@ pub(super) const RULES: &[Rule] = &[
         why: "`W3` says \"no posture reaches this\" and must rest on motions that happened; an \
          arm that cannot move would otherwise report `complete` with the whole lid \
          claimed `W3`.",
-        location: "`explore/evidence.rs` `Evidence`; `explore/mod.rs` `Run::w3_on_evidence`; \
+        location: "`explore/evidence.rs` `Evidence`; `explore/run.rs` `Run::w3_on_evidence`; \
          `planner/reason.rs`; checked by `tests/evidence.rs`.",
         switch: Switch::Core(
             "`W3` claims that no posture reaches an area; without motions that happened \
@@ -198,7 +198,7 @@ pub(super) const RULES: &[Rule] = &[
         why: "most insertion travel crosses space known to be clear, while every touch read \
          should be a slow one; the contour may bulge in front of a chord, hence the \
          guard.",
-        location: "`known::clear_span`; `explore/mod.rs` `Run::clear_span`; `Run::pass`.",
+        location: "`known::clear_span`; `explore/run.rs` `Run::clear_span`; `Run::pass`.",
         switch: Switch::Setting(Setting::NoFastApproach),
     },
     Rule {
@@ -350,7 +350,7 @@ pub(super) const RULES: &[Rule] = &[
         what: "the next area is the widest by chord, the latest registered among equals.",
         why: "large unknown stretches are explored before the budget can go into a corner that \
          keeps splitting into slivers.",
-        location: "`explore/mod.rs` `pop_widest`, `Run::next_area`.",
+        location: "`explore/run.rs` `pop_widest`, `Run::next_area`.",
         switch: Switch::Setting(Setting::LatestFirst),
     },
     Rule {
@@ -361,7 +361,7 @@ pub(super) const RULES: &[Rule] = &[
          included) and `max_sim_time_s` (7200 s); a run that exhausts one ends \
          `incomplete` with `budget-areas`, `budget-primitives` or `budget-sim-time`.",
         why: "every run must end, and say why it stopped short.",
-        location: "`explore/mod.rs` `explore`, `Run::budget_reason`; `explore/counted.rs`.",
+        location: "`explore/mod.rs` `explore`, `explore/run.rs` `Run::budget_reason`; `planner/counted.rs`.",
         switch: Switch::Core(
             "Every run must end, and say why it stopped short; the limits are fields.",
         ),

@@ -11,7 +11,7 @@ pub(super) const INFO: Info = Info {
            it.",
     why: "postures lying barely above the lid leave `G ∩ V` outside it, and Theorem 1 then has no \
           line for an area that may well be reachable.",
-    location: "`planner/rules/gv_miss.rs`; `explore/mod.rs` `theorem1_entry`.",
+    location: "`planner/rules/gv_miss.rs`; `rules/passes.rs` `entry_of`.",
 };
 
 /// The stand-in line, when the area has no Theorem 1 line.
