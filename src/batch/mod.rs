@@ -14,6 +14,7 @@ mod flat;
 mod jam_map;
 mod job;
 mod merge;
+mod old_files;
 mod paired;
 mod results;
 mod runner;
