@@ -35,6 +35,11 @@ pub struct Summary {
     pub coverage_p5: f64,
     /// See `coverage_mean`.
     pub coverage_min: f64,
+    /// `w3_over_traced_m` (a `W3` claim over contour the run itself traced): mean over the
+    /// records that carry it, metres (`None`: none does, files from before it was recorded).
+    pub w3_over_traced_mean_m: Option<f64>,
+    /// Runs with any `w3_over_traced_m`.
+    pub runs_with_w3_over_traced: u64,
     /// `shape_error_max_m`: median and largest, metres.
     pub shape_error_p50_m: f64,
     /// See `shape_error_p50_m`.
@@ -179,6 +184,17 @@ impl Summary {
             coverage_mean: mean(&coverage),
             coverage_p5: percentile(&coverage, 0.05),
             coverage_min: percentile(&coverage, 0.0),
+            w3_over_traced_mean_m: {
+                let v: Vec<f64> = records
+                    .iter()
+                    .filter_map(|r| r.metrics.w3_over_traced_m)
+                    .collect();
+                (!v.is_empty()).then(|| mean(&v))
+            },
+            runs_with_w3_over_traced: records
+                .iter()
+                .filter(|r| r.metrics.w3_over_traced_m.is_some_and(|m| m > 0.0))
+                .count() as u64,
             shape_error_p50_m: percentile(&shape, 0.5),
             shape_error_max_m: percentile(&shape, 1.0),
             pushing_slide_mean_m: mean(&slide),
@@ -217,7 +233,7 @@ impl Summary {
 impl Summary {
     /// The summary as `(figure, value)` rows: the printed table's, and the results document's.
     pub fn rows(&self) -> Vec<(&'static str, String)> {
-        let rows: [(&'static str, String); 14] = [
+        let rows: [(&'static str, String); 15] = [
             (
                 "runs",
                 format!(
@@ -243,6 +259,17 @@ impl Summary {
                     "mean {:.3}  p5 {:.3}  min {:.3}",
                     self.coverage_mean, self.coverage_p5, self.coverage_min
                 ),
+            ),
+            (
+                "W3 over traced",
+                match self.w3_over_traced_mean_m {
+                    Some(m) => format!(
+                        "mean {:.2} mm, in {} runs (W3 claimed over contour the run traced)",
+                        1e3 * m,
+                        self.runs_with_w3_over_traced
+                    ),
+                    None => "not recorded in these files".to_string(),
+                },
             ),
             (
                 "shape error max",

@@ -24,6 +24,12 @@ pub struct Metrics {
     pub w3_length_m: f64,
     /// Part of the `W3` contour the oracle calls touchable, metres.
     pub false_w3_m: f64,
+    /// Part of the `W3` contour within `max(eps, 1 mm)` of the planner's own `W1` (farther than
+    /// twice that from the claim's ends, which are sensed points by construction): contour the
+    /// planner claimed never touchable though it had touched it, metres. Zero from a planner
+    /// that reads its own data. `None` in files from before it was recorded.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub w3_over_traced_m: Option<f64>,
     /// Contour length between the ends of the areas left unknown, metres.
     pub unknown_left_m: f64,
     /// Largest distance from a detected `W1` point to the true surface, metres.
@@ -91,6 +97,8 @@ pub fn score(world: &World, touch: &Touchability, exp: &Exploration) -> Metrics 
         segs.push(Segment::new(s[0], s[1]));
     }
     let near = |p: Vec2| segs.iter().any(|s| s.distance_to(p) <= tol);
+    let w1_segs = segs.len() - exp.w2.len();
+    let traced = |p: Vec2| segs[..w1_segs].iter().any(|s| s.distance_to(p) <= tol);
     let mut m = Metrics {
         contour_length_m: touch.contour_length_m(),
         touchable_length_m: touch.touchable_length_m(),
@@ -125,16 +133,22 @@ pub fn score(world: &World, touch: &Touchability, exp: &Exploration) -> Metrics 
     };
     // Overlapping W3 areas claim one stretch once: the union of their intervals per lid.
     let claimed = merge_intervals(exp.w3.iter().map(|w| stretch(w[0], w[1])).collect());
+    let claim_ends: Vec<Vec2> = exp.w3.iter().flat_map(|w| [w[0], w[1]]).collect();
+    let mut over_traced = 0.0;
     for &(k, s0, s1) in &claimed {
         m.w3_length_m += s1 - s0;
         let lid = &touch.lids[k];
         let n = ((s1 - s0) / SAMPLE_M).ceil().max(1.0) as usize;
         let ds = (s1 - s0) / n as f64;
-        m.false_w3_m += (0..n)
-            .filter(|&i| !lid.is_untouchable_at(s0 + (i as f64 + 0.5) * ds))
+        let at = |i: usize| s0 + (i as f64 + 0.5) * ds;
+        m.false_w3_m += (0..n).filter(|&i| !lid.is_untouchable_at(at(i))).count() as f64 * ds;
+        over_traced += (0..n)
+            .map(|i| contours[k].point_at(at(i)))
+            .filter(|&p| traced(p) && claim_ends.iter().all(|e| (p - e).norm() > 2.0 * tol))
             .count() as f64
             * ds;
     }
+    m.w3_over_traced_m = Some(over_traced);
     for a in &exp.unknown {
         let (_, s0, s1) = stretch(a.a, a.b);
         m.unknown_left_m += s1 - s0;
@@ -195,6 +209,33 @@ mod tests {
         assert!((m2.false_w3_m - m1.false_w3_m).abs() < 1e-9);
         // The v-groove is touchable everywhere: the whole claim is false.
         assert!(m1.false_w3_m > 0.39 * l, "{}", m1.false_w3_m);
+    }
+
+    #[test]
+    fn a_w3_claim_over_traced_contour_is_counted_and_one_over_untouched_contour_is_not() {
+        let (w, t, c) = v_groove();
+        let l = c.length();
+        let (a, b) = (c.point_at(0.2 * l), c.point_at(0.6 * l));
+        // Traced up to the claim's ends only: nothing of the claim was touched.
+        let mut e = Exploration::empty();
+        e.w1 = vec![vec![c.point_at(0.0), a], vec![b, c.point_at(l)]];
+        e.w3 = vec![[a, b]];
+        let m = score(&w, &t, &e);
+        assert_eq!(m.w3_over_traced_m, Some(0.0));
+        assert!(m.false_w3_m > 0.39 * l);
+        // A trace that ran through the middle of the claimed stretch: about that length.
+        let traced: Vec<Vec2> = (30..=50)
+            .map(|i| c.point_at(i as f64 / 100.0 * l))
+            .collect();
+        e.w1.push(traced);
+        let m = score(&w, &t, &e);
+        let tol = tolerance_m(&w);
+        let over = m.w3_over_traced_m.unwrap();
+        assert!(
+            over > 0.2 * l && over < 0.2 * l + 2.0 * tol + 1e-3,
+            "{over} of {}",
+            0.2 * l
+        );
     }
 
     #[test]
