@@ -1,6 +1,9 @@
 //! Results files written by earlier versions: the names and keys that changed since, and the
 //! migration that lets such a file still read (a record's `found_by`, a header's settings).
 
+use crate::config::MOVED_RULE_PARAMETERS;
+use serde_json::{Value, json};
+
 /// Fallbacks that files written by earlier versions may name and this version no longer has
 /// (they changed no run in the ablation on either backend and were removed).
 const REMOVED_FALLBACKS: [&str; 2] = ["grazed-touch", "side-split"];
@@ -8,7 +11,7 @@ const REMOVED_FALLBACKS: [&str; 2] = ["grazed-touch", "side-split"];
 /// A record or header line of an earlier version, without the removed fallbacks' names (in a
 /// record's `found_by`, in a header's settings), if that makes it parse.
 pub(super) fn migrated<T: serde::de::DeserializeOwned>(body: &str) -> Option<T> {
-    let mut v: serde_json::Value = serde_json::from_str(body).ok()?;
+    let mut v: Value = serde_json::from_str(body).ok()?;
     let removed = |name: &str| REMOVED_FALLBACKS.contains(&name);
     if let Some(m) = v
         .pointer_mut("/found_by/fallbacks")
@@ -32,54 +35,25 @@ pub(super) fn migrated<T: serde::de::DeserializeOwned>(body: &str) -> Option<T> 
     serde_json::from_value(v).ok()
 }
 
-/// Where each rule's parameter lived before the rules had tables of their own: `(table, key,
-/// rule, key)`, `planner.TABLE.KEY` → `planner.rules.RULE.KEY`.
-const MOVED_PARAMETERS: [(&str, &str, &str, &str); 18] = [
-    ("lines", "quarter_aims", "quarter-aims", "aims"),
-    ("lines", "lid_to_middle", "lid-to-middle", "starts"),
-    ("lines", "lid_down", "lid-down", "starts"),
-    ("lines", "above_chord", "above-chord", "at"),
-    ("lines", "fan_lid", "fan", "lid"),
-    ("lines", "fan_chord", "fan", "chord"),
-    ("lines", "pivot_eps", "pivot", "pivots_eps"),
-    ("lines", "pivot_max_chord_frac", "pivot", "max_chord_frac"),
-    ("lines", "pivot_step_eps", "pivot", "step_eps"),
-    ("lines", "pivot_steps", "pivot", "steps"),
-    ("lines", "pivot_max_rad", "pivot", "max_rad"),
-    // One inset served both families.
-    ("lines", "pivot_lid_inset_eps", "graze", "lid_inset_eps"),
-    ("lines", "pivot_lid_inset_eps", "pivot", "lid_inset_eps"),
-    ("lines", "graze_offsets_eps", "graze", "offsets_eps"),
-    ("motion", "reinserts", "reinsert", "tries"),
-    ("trace", "end_trace_turns_rad", "end-traces", "turns_rad"),
-    ("trace", "hug_rad", "wall-hug", "hug_rad"),
-    (
-        "trace",
-        "tip_rotation_turns_rad",
-        "tip-rotation",
-        "turns_rad",
-    ),
-];
-
 /// Move an earlier version's rule parameters (a header's `planner` settings) into `rules`.
-fn move_rule_parameters(planner: &mut serde_json::Value) {
-    for (table, key, rule, to) in MOVED_PARAMETERS {
-        let Some(v) = planner.get(table).and_then(|t| t.get(key)).cloned() else {
+fn move_rule_parameters(planner: &mut Value) {
+    let Some(p) = planner.as_object_mut() else {
+        return;
+    };
+    for (table, key, rule, to) in MOVED_RULE_PARAMETERS {
+        let Some(v) = p.get(table).and_then(|t| t.get(key)).cloned() else {
             continue;
         };
-        if let Some(rules) = planner
+        let rules = p.entry("rules").or_insert_with(|| json!({}));
+        if let Some(e) = rules
             .as_object_mut()
-            .map(|p| p.entry("rules").or_insert_with(|| serde_json::json!({})))
-            && let Some(r) = rules.as_object_mut()
+            .and_then(|r| r.entry(rule).or_insert_with(|| json!({})).as_object_mut())
         {
-            let entry = r.entry(rule).or_insert_with(|| serde_json::json!({}));
-            if let Some(e) = entry.as_object_mut() {
-                e.insert(to.to_string(), v);
-            }
+            e.insert(to.to_string(), v);
         }
     }
-    for (table, key, _, _) in MOVED_PARAMETERS {
-        if let Some(t) = planner.get_mut(table).and_then(|t| t.as_object_mut()) {
+    for (table, key, _, _) in MOVED_RULE_PARAMETERS {
+        if let Some(t) = p.get_mut(table).and_then(Value::as_object_mut) {
             t.remove(key);
         }
     }
@@ -87,29 +61,10 @@ fn move_rule_parameters(planner: &mut serde_json::Value) {
 
 #[cfg(test)]
 mod tests {
-    use super::super::results::{
-        ResultsHeader, ResultsKind, SCHEMA_VERSION, header_line, parse_results, record_line,
-    };
-    use super::super::{BatchRecord, Shard};
+    use super::super::BatchRecord;
+    use super::super::results::tests::header;
+    use super::super::results::{header_line, parse_results, record_line};
     use crate::eval::RunSettings;
-
-    fn header() -> ResultsHeader {
-        ResultsHeader {
-            pullsense_results: SCHEMA_VERSION,
-            pullsense_version: "0.1.0".into(),
-            git_commit: "abc".into(),
-            command: vec!["pullsense".into(), "batch".into()],
-            cores: 2,
-            threads: 2,
-            kind: ResultsKind::Batch,
-            world_specs: vec!["random:2".into()],
-            worlds: 2,
-            settings: vec![RunSettings::default()],
-            labels: vec![],
-            shard: Shard::WHOLE,
-            merged_shards: None,
-        }
-    }
 
     #[test]
     fn files_naming_removed_fallbacks_still_read_and_unknown_names_do_not() {

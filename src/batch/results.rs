@@ -317,10 +317,11 @@ pub fn results_text(header: Option<&ResultsHeader>, records: &[BatchRecord]) -> 
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
 
-    fn header() -> ResultsHeader {
+    /// A header of one default batch of two worlds.
+    pub(in crate::batch) fn header() -> ResultsHeader {
         ResultsHeader {
             pullsense_results: SCHEMA_VERSION,
             pullsense_version: "0.1.0".into(),

@@ -41,28 +41,44 @@ pub struct ConfigError {
     pub message: String,
 }
 
-/// Where a rule's parameter went when each rule's parameters moved into `[planner.rules.NAME]`.
-fn moved_key(key: &str) -> Option<&'static str> {
-    Some(match key {
-        "quarter_aims" => "[planner.rules.quarter-aims] aims",
-        "lid_to_middle" => "[planner.rules.lid-to-middle] starts",
-        "lid_down" => "[planner.rules.lid-down] starts",
-        "above_chord" => "[planner.rules.above-chord] at",
-        "fan_lid" => "[planner.rules.fan] lid",
-        "fan_chord" => "[planner.rules.fan] chord",
-        "pivot_eps" => "[planner.rules.pivot] pivots_eps",
-        "pivot_max_chord_frac" => "[planner.rules.pivot] max_chord_frac",
-        "pivot_step_eps" => "[planner.rules.pivot] step_eps",
-        "pivot_steps" => "[planner.rules.pivot] steps",
-        "pivot_max_rad" => "[planner.rules.pivot] max_rad",
-        "pivot_lid_inset_eps" => "[planner.rules.pivot] lid_inset_eps",
-        "graze_offsets_eps" => "[planner.rules.graze] offsets_eps",
-        "reinserts" => "[planner.rules.reinsert] tries",
-        "end_trace_turns_rad" => "[planner.rules.end-traces] turns_rad",
-        "hug_rad" => "[planner.rules.wall-hug] hug_rad",
-        "tip_rotation_turns_rad" => "[planner.rules.tip-rotation] turns_rad",
-        _ => return None,
-    })
+/// Where each rule's parameter lived before the rules had tables of their own: `(table, key,
+/// rule, key)`, `planner.TABLE.KEY` → `planner.rules.RULE.KEY`. An old configuration's error names
+/// the new place; an old results file's settings are moved there (`batch`).
+pub const MOVED_RULE_PARAMETERS: [(&str, &str, &str, &str); 18] = [
+    ("lines", "quarter_aims", "quarter-aims", "aims"),
+    ("lines", "lid_to_middle", "lid-to-middle", "starts"),
+    ("lines", "lid_down", "lid-down", "starts"),
+    ("lines", "above_chord", "above-chord", "at"),
+    ("lines", "fan_lid", "fan", "lid"),
+    ("lines", "fan_chord", "fan", "chord"),
+    ("lines", "pivot_eps", "pivot", "pivots_eps"),
+    ("lines", "pivot_max_chord_frac", "pivot", "max_chord_frac"),
+    ("lines", "pivot_step_eps", "pivot", "step_eps"),
+    ("lines", "pivot_steps", "pivot", "steps"),
+    ("lines", "pivot_max_rad", "pivot", "max_rad"),
+    // One inset served both families.
+    ("lines", "pivot_lid_inset_eps", "pivot", "lid_inset_eps"),
+    ("lines", "pivot_lid_inset_eps", "graze", "lid_inset_eps"),
+    ("lines", "graze_offsets_eps", "graze", "offsets_eps"),
+    ("motion", "reinserts", "reinsert", "tries"),
+    ("trace", "end_trace_turns_rad", "end-traces", "turns_rad"),
+    ("trace", "hug_rad", "wall-hug", "hug_rad"),
+    (
+        "trace",
+        "tip_rotation_turns_rad",
+        "tip-rotation",
+        "turns_rad",
+    ),
+];
+
+/// Where an old key went (`[planner.rules.RULE] KEY`, each place when it went to several).
+fn moved_key(key: &str) -> Option<String> {
+    let to: Vec<String> = MOVED_RULE_PARAMETERS
+        .iter()
+        .filter(|m| m.1 == key)
+        .map(|(_, _, rule, k)| format!("`[planner.rules.{rule}] {k}`"))
+        .collect();
+    (!to.is_empty()).then(|| to.join(" and "))
 }
 
 impl Config {
@@ -100,7 +116,7 @@ impl Config {
                 .strip_prefix("unknown field `")
                 .and_then(|r| r.split('`').next())
                 .and_then(moved_key)
-                .map(|to| format!("; it is now `{to}`"))
+                .map(|to| format!("; it is now {to}"))
                 .unwrap_or_default();
             match (rule, key_at(text, line)) {
                 ("field-type", Some(key)) => err(format!(

@@ -144,7 +144,7 @@ pub fn score(world: &World, touch: &Touchability, exp: &Exploration) -> Metrics 
         m.false_w3_m += (0..n).filter(|&i| !lid.is_untouchable_at(at(i))).count() as f64 * ds;
         over_traced += (0..n)
             .map(|i| contours[k].point_at(at(i)))
-            .filter(|&p| traced(p) && claim_ends.iter().all(|e| (p - e).norm() > 2.0 * tol))
+            .filter(|&p| claim_ends.iter().all(|e| (p - e).norm() > 2.0 * tol) && traced(p))
             .count() as f64
             * ds;
     }

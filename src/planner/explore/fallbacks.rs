@@ -123,7 +123,6 @@ impl Run<'_> {
         entry: &EntryResult,
         stack: &mut Vec<Area>,
     ) -> Rescue {
-        let k = self.cfg.rules.clone();
         let rescue = match f {
             Fallback::Reinsert
             | Fallback::FeltGraze
@@ -134,13 +133,13 @@ impl Run<'_> {
                 flush_close(area, entry.flush, scale.eps, |p| scale.shuts(area, p))
             }
             Fallback::EndTraces => {
-                let probe_m = self.probe_m();
+                let (k, probe_m) = (self.cfg.rules.end_traces.clone(), self.probe_m());
                 let mut m = AreaMotions {
                     run: self,
                     lid,
                     stack,
                 };
-                end_traces(&mut m, area, probe_m, &k.end_traces)
+                end_traces(&mut m, area, probe_m, &k)
             }
             Fallback::TipRotation => self.tip_rotation(area, lid, stack),
         };

@@ -183,9 +183,7 @@ impl Run<'_> {
                 ..d
             });
         }
-        let tip = Posture::tip(s)?;
-        let only_tip = s.contacts.iter().all(|c| c.face == crate::probe::Face::Tip);
-        ((tip.contact - d.contact).norm() < tol && only_tip).then_some(tip)
+        Posture::tip_alone(s).filter(|tip| (tip.contact - d.contact).norm() < tol)
     }
 }
 

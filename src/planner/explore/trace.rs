@@ -13,7 +13,7 @@ use super::Run;
 use super::cases::{FollowUp, Leg, TraceStop, TraceWatch, classify, follow_up, left_of_way};
 use crate::geometry::Segment;
 use crate::probe::Probe as _;
-use crate::probe::{Face, Sensors, TraceCommand};
+use crate::probe::{Sensors, TraceCommand};
 
 impl Run<'_> {
     /// Trace from the local concave point `d` in the directions Theorem 4 allows for `state`;
@@ -140,7 +140,7 @@ impl Run<'_> {
                 };
                 self.push_area(Area::register(dest, last, second), stack);
                 let s = self.probe.sensors();
-                let on_tip = s.tip().is_some() && s.contacts.iter().all(|c| c.face == Face::Tip);
+                let on_tip = Posture::tip_alone(s).is_some();
                 let depth = match leg {
                     Leg::First | Leg::Retried(_) | Leg::FromEnd => 0,
                     Leg::Continued(n) => n,

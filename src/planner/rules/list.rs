@@ -25,10 +25,8 @@ pub fn markdown() -> String {
             let _ = writeln!(s, "{}\n", wrap(g.intro(), ""));
         }
         for r in all.iter().filter(|r| r.group == *g) {
-            let head = if r.switchable() && r.name == r.title {
+            let head = if r.title == r.name {
                 format!("`{}`", r.name)
-            } else if r.title == r.name {
-                r.name.to_string()
             } else {
                 format!("{} (`{}`)", r.title, r.name)
             };

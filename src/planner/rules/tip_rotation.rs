@@ -210,9 +210,8 @@ fn second_posture<M: Motions>(
         let in_contact = m.probe().sensors().in_contact();
         m.flown((stuck && !in_contact).then_some(ins.end));
         let s = m.probe().sensors();
-        let only_tip = s.contacts.iter().all(|c| c.face == Face::Tip);
-        match Posture::tip(s) {
-            Some(q) if only_tip && (q.contact - p.contact).norm() < tol => {
+        match Posture::tip_alone(s) {
+            Some(q) if (q.contact - p.contact).norm() < tol => {
                 second = q;
                 reached.push((turn, backed_off(s)));
                 inserted_from.push(from);
