@@ -26,9 +26,9 @@ fn ablate_tables_every_rule_against_the_full_planner() {
     let stdout = common::text(&r.stdout);
     assert!(r.status.success(), "{stdout}\n{}", common::text(&r.stderr));
     let rows: Vec<&str> = stdout.lines().filter(|l| l.starts_with("| ")).collect();
-    // Header, full planner, every family, every fallback, widest-first.
+    // Header, full planner, every family, every fallback.
     let rules = pullsense::planner::PassFamily::ALL.len() + pullsense::planner::Fallback::ALL.len();
-    assert_eq!(rows.len(), 1 + 1 + rules + 1, "{stdout}");
+    assert_eq!(rows.len(), 1 + 1 + rules, "{stdout}");
     assert!(rows[1].contains("nothing (full planner)") && rows[1].contains("2/2"));
     // v-groove is entered by Theorem 1's first line and traced at once: the tilted retry never
     // fires, so leaving it out changes no run; on fig18-complex Theorem 1 does most of the work.
@@ -46,7 +46,7 @@ fn ablate_tables_every_rule_against_the_full_planner() {
     assert!(!row("theorem1").contains("| 2/2 |"), "{}", row("theorem1"));
     assert!(stdout.contains("candidates for removal"), "{stdout}");
     let csv = std::fs::read_to_string(&out).unwrap();
-    assert_eq!(csv.lines().count(), 1 + 1 + rules + 1);
+    assert_eq!(csv.lines().count(), 1 + 1 + rules);
     assert!(dir.join("abl.runs.jsonl").exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -13,7 +13,7 @@ use pullsense::probe::{
     TraceCommand, TraceControl, Turn,
 };
 use pullsense::sim::RigConfig;
-use pullsense::world::{Family, World, generate};
+use pullsense::world::World;
 
 /// Which motions fail, how, and after how many of them worked.
 #[derive(Clone, Copy)]
@@ -23,16 +23,12 @@ struct Fault {
     moves_ok: usize,
     /// Insertions end with this, without moving.
     inserts: Option<MotionEnd>,
-    /// Free moves that turn the probe about its touching tip (the target's tip within a
-    /// centimetre of the tip's contact, the probe's angle changed) end with this.
-    turns: Option<MotionEnd>,
 }
 
 const NONE: Fault = Fault {
     moves: None,
     moves_ok: 0,
     inserts: None,
-    turns: None,
 };
 
 struct Failing {
@@ -84,16 +80,6 @@ impl Probe for Failing {
     }
     fn move_free(&mut self, retract_m: f64, joint: Vec2, angle_rad: f64) -> MotionOutcome {
         self.moves += 1;
-        if let Some(end) = self.fault.turns {
-            let s = self.inner.sensors();
-            let l = self.inner.arm().probe_m;
-            let tip = joint + Vec2::new(angle_rad.cos(), angle_rad.sin()) * l;
-            let turning = s.tip_point().is_some_and(|t| (t - tip).norm() < 0.01)
-                && (angle_rad - s.probe_angle()).sin().abs() > 0.005;
-            if turning {
-                return self.stay(end);
-            }
-        }
         match self.fault.moves {
             Some(end) if self.moves > self.fault.moves_ok => self.stay(end),
             _ => self.inner.move_free(retract_m, joint, angle_rad),
@@ -220,36 +206,6 @@ fn budgets_end_a_run_with_their_reason() {
         assert_eq!(out.reason, Some(reason));
         assert!(!out.unknown.is_empty());
     }
-}
-
-#[test]
-fn a_turn_about_the_tip_that_times_out_is_not_a_blocked_turn() {
-    // Where one posture found both ends of an area (`Area(G) = 0`), the probe turns about its
-    // tip for a second posture; a turn whose moves time out has not shown that it cannot turn.
-    let w = World::from_file(&generate(600011, Family::Mixed)).unwrap();
-    let cfg = PlannerConfig::default();
-    let (clean, _) = explore_on(&w, NONE, &cfg);
-    assert_eq!(clean.status, Status::Complete);
-    let rotations = clean
-        .found_by
-        .fallbacks
-        .get(&pullsense::planner::Fallback::TipRotation);
-    assert!(rotations.is_some_and(|&n| n >= 1), "{:?}", clean.found_by);
-    let fault = Fault {
-        turns: Some(MotionEnd::Timeout),
-        ..NONE
-    };
-    let (out, injected) = explore_on(&w, fault, &cfg);
-    assert!(injected > 0, "the turns were flown and failed");
-    for v in &out.w3 {
-        assert!(
-            clean.w3.contains(v),
-            "W3 from a turn that never happened: {v:?}"
-        );
-    }
-    assert_eq!(out.status, Status::Incomplete);
-    assert_eq!(out.reason, Some(Reason::PrimitiveTimeout));
-    assert!(out.counters.undecided >= 1);
 }
 
 #[test]

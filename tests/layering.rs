@@ -422,7 +422,7 @@ fn config_gathers_the_layers_settings_and_calls_nothing() {
             "planner::PlannerConfig",
             "planner::PassFamily",
             "planner::Fallback",
-            "planner::AreaOrder",
+            "planner::rules::removed",
             "oracle::OracleConfig",
         ],
     );

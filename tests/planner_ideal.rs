@@ -121,7 +121,7 @@ fn every_hand_made_world_is_explored_and_scored_in_full() {
         assert!(entered > 0, "{}: {:?}", r.world, r.found_by);
         assert_eq!(
             json["found_by"]["passes"].as_object().unwrap().len(),
-            9,
+            pullsense::planner::PassFamily::ALL.len(),
             "every family is listed, even at zero"
         );
         assert!(r.primitives >= r.insertions + r.swings + r.traces);

@@ -157,17 +157,16 @@ fn a_wall_met_only_at_grazing_angles_is_felt_not_claimed_w3() {
 
 #[test]
 fn a_search_that_slides_round_a_corner_goes_back_and_the_pocket_past_it_is_not_claimed_w3() {
-    // A rectangular pit with a pocket under its right wall. The local concave point search in
-    // the area along that wall closes in on the wall's lower corner; its insertion along the ray
-    // through the corner slid round it and met the pocket's floor. Traced from there, the areas
-    // were registered reversed and one was claimed W3 over the traced floor (measured before the
-    // rule: 58.9 mm false, 20% of the touchable length, at coverage 0.998). Found at 0.05 m/s
-    // insertions, the default then (at 0.075 m/s no search of this world rounds an end).
-    let out = at_insert_speed(&development_world(40022), 0.05);
+    // A development world where the local concave point search in an area along a wall closes
+    // in on the wall's lower corner, and its insertion along the ray through the corner slides
+    // round it onto the surface beyond. Traced from there, the areas would be registered
+    // reversed and claimed W3 over traced contour; the search goes back instead. At 0.05 m/s
+    // insertions (at the default speed fewer searches round an end).
+    let out = at_insert_speed(&development_world(40036), 0.05);
     let rounded = out.exploration.as_ref().unwrap().counters.rounded_ends;
     assert!(rounded > 0, "no search rounded an end");
     let r = &out.record;
-    // Measured with the rule: false W3 0, coverage 0.998.
+    // Measured with the rule: false W3 0, coverage 0.997.
     assert_meets_w3_and_coverage(r);
 }
 

@@ -7,7 +7,7 @@ mod common;
 
 use pullsense::config::Config;
 use pullsense::eval::{Backend, RunOutput, RunSettings, RunStatus, run_world};
-use pullsense::planner::{Fallback, PassFamily, Reason};
+use pullsense::planner::{Fallback, PassFamily};
 use pullsense::world::World;
 
 fn run(w: &World, config: Config) -> RunOutput {
@@ -44,7 +44,8 @@ fn shaft() -> World {
 fn wall_hug_traces_a_wall_the_probe_lies_along() {
     // Every pass into the shaft's walls lands with the probe lying along the wall, and the first
     // trace meets the lid's end with the probe's side at once. Without the retry the area is
-    // halved again and again until the area budget runs out.
+    // halved again and again: the walls end up closed as slivers (`W2`) instead of traced
+    // (`W1`), at many times the areas and the robot time.
     let with = run(&shaft(), Config::default());
     let r = &with.record;
     assert_eq!(r.status, RunStatus::Complete, "{:?}", r.reason);
@@ -53,8 +54,10 @@ fn wall_hug_traces_a_wall_the_probe_lies_along() {
     let mut off = Config::default();
     off.planner = off.planner.without_fallback(Fallback::WallHug);
     let without = run(&shaft(), off);
-    assert_eq!(without.record.reason, Some(Reason::BudgetAreas));
-    assert!(r.areas_registered * 4 < without.record.areas_registered);
+    let w = &without.record;
+    assert!(r.areas_registered * 4 < w.areas_registered);
+    assert!(r.sim_time_s * 2.0 < w.sim_time_s);
+    assert!(w.metrics.w2_length_m > 2.0 * r.metrics.w2_length_m + 0.1);
 }
 
 #[test]
@@ -204,93 +207,13 @@ fn graze_lines_reach_past_a_corner_into_a_pocket() {
     );
 }
 
-/// A bowl whose walls rise almost vertically to the lid's ends.
-fn steep_bowl() -> World {
-    common::world_of(&[
-        [-0.09022, -0.009828],
-        [0.0, 0.0],
-        [0.00606, -0.051889],
-        [0.01212, -0.066697],
-        [0.01818, -0.077043],
-        [0.02424, -0.085168],
-        [0.0303, -0.091889],
-        [0.03636, -0.097609],
-        [0.04242, -0.102557],
-        [0.048479, -0.10688],
-        [0.054539, -0.110673],
-        [0.060599, -0.114007],
-        [0.066659, -0.11693],
-        [0.072719, -0.119481],
-        [0.078779, -0.121688],
-        [0.084839, -0.123574],
-        [0.090899, -0.125156],
-        [0.096959, -0.126448],
-        [0.103019, -0.127461],
-        [0.109079, -0.128204],
-        [0.115139, -0.128683],
-        [0.121199, -0.128903],
-        [0.127259, -0.12887],
-        [0.133318, -0.128585],
-        [0.139378, -0.128049],
-        [0.145438, -0.127264],
-        [0.151498, -0.126229],
-        [0.157558, -0.124942],
-        [0.163618, -0.123401],
-        [0.169678, -0.121602],
-        [0.175738, -0.119539],
-        [0.181798, -0.117206],
-        [0.187858, -0.114594],
-        [0.193918, -0.111691],
-        [0.199978, -0.108485],
-        [0.206038, -0.104958],
-        [0.212098, -0.101086],
-        [0.218158, -0.096842],
-        [0.224217, -0.092189],
-        [0.230277, -0.087075],
-        [0.236337, -0.081432],
-        [0.242397, -0.075163],
-        [0.248457, -0.068123],
-        [0.254517, -0.060082],
-        [0.260577, -0.050637],
-        [0.266637, -0.03897],
-        [0.272697, -0.022842],
-        [0.278757, 0.030367],
-        [0.375297, 0.040884],
-    ])
-}
-
 #[test]
-fn a_probe_that_found_both_ends_turns_about_its_tip_before_w3() {
-    // Near the top of the left wall one probe posture found both ends of an area (its tip on
-    // one, its side along the other) and no pass or fallback entered it: without the rotation
-    // about the tip it was claimed W3 (16.8 mm false, 2.6%). Turned about its tip, the probe
-    // makes the second posture whose G gives a line that enters.
-    let w = steep_bowl();
-    let o = run(&w, Config::default());
-    assert_eq!(o.record.status, RunStatus::Complete);
-    assert!(false_w3_frac(&o) <= 0.01, "{}", false_w3_frac(&o));
-    assert!(o.record.found_by.fallbacks[&Fallback::TipRotation] > 0);
-    assert!(o.exploration.as_ref().unwrap().counters.tip_rotations > 0);
-    let mut off = Config::default();
-    off.planner = off.planner.without_fallback(Fallback::TipRotation);
-    let without = run(&w, off);
-    assert!(
-        false_w3_frac(&without) > 0.02,
-        "{}",
-        false_w3_frac(&without)
-    );
-}
-
-#[test]
-fn a_probe_that_cannot_turn_about_its_tip_leaves_area_g_zero_and_the_w3_verdict() {
-    // fig18-complex: areas one posture found where the probe cannot turn at all (Area(G) = 0)
-    // stay W3, and those it can turn in but whose new line finds nothing stay W3 too; the run
-    // meets the ideal criteria with or without the rule.
+fn areas_one_posture_found_both_ends_of_are_w3_by_geometry() {
+    // fig18-complex: areas one posture found both ends of (`Area(G) = 0`, paper 4.2.1) are W3
+    // without a motion of their own, and those are truly out of reach: the run meets the
+    // ideal criteria.
     let w = common::hand_made("fig18-complex");
     let o = run(&w, Config::default());
-    let c = o.exploration.as_ref().unwrap().counters;
-    assert!(c.tip_rotations_blocked > 0 && c.tip_rotations > 0, "{c:?}");
-    assert_eq!(o.record.found_by.fallbacks[&Fallback::TipRotation], 0);
     assert!(o.record.metrics.w3_length_m > 0.0);
     assert_eq!(o.record.status, RunStatus::Complete);
     assert!(false_w3_frac(&o) <= 0.01, "{}", false_w3_frac(&o));

@@ -1,41 +1,32 @@
-//! Every named rule of the planner does something where it is meant to: for each pass family,
-//! each fallback and the widest-first area order, a world on which leaving it out changes the
+//! Every named rule of the planner does something where it is meant to: for each pass family
+//! and each fallback, a world on which leaving it out changes the
 //! run (its status, coverage, primitives or `W3`), and a world on which a rule that never fires
 //! there leaves the run as it was. A rule whose switch were disconnected, or whose work were
 //! dead, fails here.
 
 use pullsense::config::Config;
 use pullsense::eval::{Backend, RunRecord, RunSettings, Strategy, run_world};
-use pullsense::planner::{AreaOrder, Fallback, PassFamily};
+use pullsense::planner::{Fallback, PassFamily};
 use pullsense::world::{Family, World, generate};
 
 /// (rule, backend, mixed-family world seed): leaving the rule out changes this run.
-const CHANGES: [(&str, Backend, u64); 17] = [
+const CHANGES: [(&str, Backend, u64); 12] = [
     ("theorem1", Backend::Ideal, 610265),
-    ("gv-miss", Backend::Ideal, 610202),
-    ("quarter-aims", Backend::Ideal, 610133),
     ("lid-to-middle", Backend::Ideal, 610133),
-    ("lid-down", Backend::Ideal, 610068),
     ("above-chord", Backend::Ideal, 610498),
     ("fan", Backend::Ideal, 610012),
     ("pivot", Backend::Ideal, 610012),
     ("graze", Backend::Ideal, 610227),
     ("reinsert", Backend::Physics, 610033),
-    ("felt-graze", Backend::Physics, 610033),
-    ("flush-close", Backend::Ideal, 610098),
+    ("felt-graze", Backend::Physics, 610006),
+    ("flush-close", Backend::Ideal, 610132),
     ("end-traces", Backend::Ideal, 610455),
-    ("tip-rotation", Backend::Ideal, 610357),
     ("tilted-retry", Backend::Physics, 610052),
-    ("wall-hug", Backend::Ideal, 610271),
-    ("widest-first", Backend::Ideal, 610455),
+    ("wall-hug", Backend::Ideal, 610138),
 ];
 
 fn without(rule: &str) -> Config {
     let mut c = Config::default();
-    if rule == "widest-first" {
-        c.planner.area_order = AreaOrder::Latest;
-        return c;
-    }
     let (np, nf) = (c.planner.passes.len(), c.planner.fallbacks.len());
     c.planner.passes.retain(|p| p.name() != rule);
     c.planner.fallbacks.retain(|f| f.name() != rule);

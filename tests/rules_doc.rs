@@ -21,7 +21,7 @@ fn every_switchable_planner_rule_has_an_ablation_variant_and_no_other_does() {
         let named = variants.iter().any(|v| v.name == format!("-{}", rule.name));
         assert_eq!(named, rule.left_out(&full).is_some(), "{}", rule.name);
     }
-    // The full planner, then every pass family, fallback and the area order.
+    // The full planner, then every pass family and fallback.
     let planner_switches = rules::rules()
         .iter()
         .filter(|r| r.left_out(&full).is_some())
@@ -29,6 +29,6 @@ fn every_switchable_planner_rule_has_an_ablation_variant_and_no_other_does() {
     assert_eq!(variants.len(), 1 + planner_switches);
     assert_eq!(
         planner_switches,
-        pullsense::planner::PassFamily::ALL.len() + pullsense::planner::Fallback::ALL.len() + 1
+        pullsense::planner::PassFamily::ALL.len() + pullsense::planner::Fallback::ALL.len()
     );
 }

@@ -1,5 +1,5 @@
-//! Ablations: the planner with each named rule left out in turn (a pass family, a fallback, the
-//! widest-first order), run on the same worlds as the full planner and compared with it.
+//! Ablations: the planner with each named rule left out in turn (a pass family, a fallback), run
+//! on the same worlds as the full planner and compared with it.
 
 use super::{BatchRecord, Summary};
 use crate::config::{PlannerConfig, SuccessCriteria};
@@ -10,7 +10,7 @@ use serde::Serialize;
 /// One planner variant of an ablation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Variant {
-    /// `full`, or `-NAME` for the rule left out (`-widest-first` for the area order).
+    /// `full`, or `-NAME` for the rule left out.
     pub name: String,
     /// The planner's configuration.
     pub config: PlannerConfig,
@@ -161,16 +161,17 @@ mod tests {
     fn one_variant_per_rule_each_missing_exactly_that_rule() {
         let full = PlannerConfig::default();
         let v = variants(&full);
-        assert_eq!(v.len(), 1 + PassFamily::ALL.len() + Fallback::ALL.len() + 1);
+        assert_eq!(v.len(), 1 + PassFamily::ALL.len() + Fallback::ALL.len());
         assert_eq!(v[0].config, full);
         let fan = v.iter().find(|v| v.name == "-fan").unwrap();
         assert_eq!(fan.config.passes.len(), full.passes.len() - 1);
         assert!(!fan.config.passes.contains(&PassFamily::Fan));
         assert_eq!(fan.config.fallbacks, full.fallbacks);
-        let order = v.last().unwrap();
+        let last = v.last().unwrap();
         assert_eq!(
-            (order.name.as_str(), order.config.area_order),
-            ("-widest-first", crate::config::AreaOrder::Latest)
+            last.name,
+            format!("-{}", Fallback::ALL.last().unwrap().name())
         );
+        assert!(!last.config.uses(*Fallback::ALL.last().unwrap()));
     }
 }

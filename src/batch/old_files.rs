@@ -2,37 +2,52 @@
 //! migration that lets such a file still read (a record's `found_by`, a header's settings).
 
 use crate::config::MOVED_RULE_PARAMETERS;
+use crate::planner::rules::{REMOVED, removed};
 use serde_json::{Value, json};
 
-/// Fallbacks that files written by earlier versions may name and this version no longer has
-/// (they changed no run in the ablation on either backend and were removed).
-const REMOVED_FALLBACKS: [&str; 2] = ["grazed-touch", "side-split"];
-
-/// A record or header line of an earlier version, without the removed fallbacks' names (in a
-/// record's `found_by`, in a header's settings), if that makes it parse.
+/// A record or header line of an earlier version, without the removed rules (their names in a
+/// record's `found_by` and in a header's settings, their parameters and settings), with the
+/// rule parameters that moved in their new places, if that makes it parse.
 pub(super) fn migrated<T: serde::de::DeserializeOwned>(body: &str) -> Option<T> {
     let mut v: Value = serde_json::from_str(body).ok()?;
-    let removed = |name: &str| REMOVED_FALLBACKS.contains(&name);
-    if let Some(m) = v
-        .pointer_mut("/found_by/fallbacks")
-        .and_then(|f| f.as_object_mut())
-    {
-        m.retain(|k, _| !removed(k));
+    let gone = |x: &Value| x.as_str().is_some_and(|n| removed(n).is_some());
+    for list in ["/found_by/passes", "/found_by/fallbacks"] {
+        if let Some(m) = v.pointer_mut(list).and_then(|f| f.as_object_mut()) {
+            m.retain(|k, _| removed(k).is_none());
+        }
     }
     if let Some(settings) = v.get_mut("settings").and_then(|s| s.as_array_mut()) {
         for s in settings {
-            if let Some(list) = s
-                .pointer_mut("/config/planner/fallbacks")
-                .and_then(|f| f.as_array_mut())
-            {
-                list.retain(|x| !x.as_str().is_some_and(removed));
+            let Some(planner) = s.pointer_mut("/config/planner") else {
+                continue;
+            };
+            for list in ["passes", "fallbacks"] {
+                if let Some(l) = planner.get_mut(list).and_then(|f| f.as_array_mut()) {
+                    l.retain(|x| !gone(x));
+                }
             }
-            if let Some(planner) = s.pointer_mut("/config/planner") {
-                move_rule_parameters(planner);
-            }
+            drop_removed_keys(planner);
+            move_rule_parameters(planner);
         }
     }
     serde_json::from_value(v).ok()
+}
+
+/// Drop the settings and parameters of the removed rules from a header's `planner` settings.
+fn drop_removed_keys(planner: &mut Value) {
+    for key in REMOVED.iter().flat_map(|r| r.keys) {
+        let (table, k) = match key.split_once(['.', ' ']) {
+            Some((t, k)) => (Some(t), k),
+            None => (None, *key),
+        };
+        let t = match table {
+            Some(t) => planner.get_mut(t),
+            None => Some(&mut *planner),
+        };
+        if let Some(t) = t.and_then(Value::as_object_mut) {
+            t.remove(k);
+        }
+    }
 }
 
 /// Move an earlier version's rule parameters (a header's `planner` settings) into `rules`.
@@ -67,15 +82,22 @@ mod tests {
     use crate::eval::RunSettings;
 
     #[test]
-    fn files_naming_removed_fallbacks_still_read_and_unknown_names_do_not() {
-        // An earlier version's header listed the removed fallbacks in its settings, and its
-        // records counted them in `found_by`.
+    fn files_naming_removed_rules_still_read_and_unknown_names_do_not() {
+        // An earlier version's header listed removed rules in its settings (with their
+        // parameters and the area order), and its records counted them in `found_by`.
         let mut header: serde_json::Value =
             serde_json::from_str(header_line(&header()).trim()).unwrap();
         header["settings"][0]["config"]["planner"]["fallbacks"]
             .as_array_mut()
             .unwrap()
             .insert(1, "side-split".into());
+        header["settings"][0]["config"]["planner"]["passes"]
+            .as_array_mut()
+            .unwrap()
+            .insert(1, "gv-miss".into());
+        header["settings"][0]["config"]["planner"]["area_order"] = "widest".into();
+        header["settings"][0]["config"]["planner"]["rules"]["tip-rotation"] =
+            serde_json::json!({"turns_rad": [0.1, 0.2]});
         let world =
             crate::world::World::from_file(&crate::world::generate(1, crate::world::Family::Pits))
                 .unwrap();
@@ -93,14 +115,14 @@ mod tests {
         };
         let mut line: serde_json::Value = serde_json::from_str(record_line(&rec).trim()).unwrap();
         line["found_by"]["fallbacks"]["grazed-touch"] = 0.into();
+        line["found_by"]["passes"]["quarter-aims"] = 2.into();
         let old = format!("{header}\n{line}\n");
         let back = parse_results(&old, "old.jsonl").unwrap();
         assert_eq!(back.records.len(), 1);
         assert_eq!(back.records[0].1.run.found_by, rec.run.found_by);
-        let fallbacks = &back.header.unwrap().settings[0].config.planner.fallbacks;
         assert_eq!(
-            fallbacks,
-            &crate::config::Config::default().planner.fallbacks
+            back.header.unwrap().settings[0].config.planner,
+            crate::config::Config::default().planner
         );
         // Before the rules had tables of their own, their parameters sat in `lines`, `trace`
         // and `motion`: such a header reads into the same settings.
@@ -110,6 +132,8 @@ mod tests {
         planner["lines"]["pivot_lid_inset_eps"] = 0.25.into();
         planner["trace"]["hug_rad"] = 0.07.into();
         planner["motion"]["reinserts"] = 2.into();
+        planner["trace"]["tip_rotation_turns_rad"] = serde_json::json!([0.1]);
+        planner["lines"]["lid_down"] = serde_json::json!([0.35, 0.65]);
         let old = format!("{header}\n{line}\n");
         let back = parse_results(&old, "old.jsonl").unwrap();
         let mut want = crate::config::Config::default().planner;

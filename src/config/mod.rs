@@ -5,7 +5,8 @@
 
 mod success;
 
-pub use crate::planner::{AreaOrder, Fallback, PassFamily, PlannerConfig};
+use crate::planner::rules::removed;
+pub use crate::planner::{Fallback, PassFamily, PlannerConfig};
 pub use crate::sim::{Drive, ProbeConfig};
 pub use success::SuccessCriteria;
 
@@ -44,10 +45,8 @@ pub struct ConfigError {
 /// Where each rule's parameter lived before the rules had tables of their own: `(table, key,
 /// rule, key)`, `planner.TABLE.KEY` → `planner.rules.RULE.KEY`. An old configuration's error names
 /// the new place; an old results file's settings are moved there (`batch`).
-pub const MOVED_RULE_PARAMETERS: [(&str, &str, &str, &str); 18] = [
-    ("lines", "quarter_aims", "quarter-aims", "aims"),
+pub const MOVED_RULE_PARAMETERS: [(&str, &str, &str, &str); 15] = [
     ("lines", "lid_to_middle", "lid-to-middle", "starts"),
-    ("lines", "lid_down", "lid-down", "starts"),
     ("lines", "above_chord", "above-chord", "at"),
     ("lines", "fan_lid", "fan", "lid"),
     ("lines", "fan_chord", "fan", "chord"),
@@ -63,12 +62,6 @@ pub const MOVED_RULE_PARAMETERS: [(&str, &str, &str, &str); 18] = [
     ("motion", "reinserts", "reinsert", "tries"),
     ("trace", "end_trace_turns_rad", "end-traces", "turns_rad"),
     ("trace", "hug_rad", "wall-hug", "hug_rad"),
-    (
-        "trace",
-        "tip_rotation_turns_rad",
-        "tip-rotation",
-        "turns_rad",
-    ),
 ];
 
 /// Where an old key went (`[planner.rules.RULE] KEY`, each place when it went to several).
@@ -112,12 +105,18 @@ impl Config {
             } else {
                 "toml-syntax"
             };
-            let moved = message
-                .strip_prefix("unknown field `")
-                .and_then(|r| r.split('`').next())
-                .and_then(moved_key)
-                .map(|to| format!("; it is now {to}"))
-                .unwrap_or_default();
+            let named = ["unknown field `", "unknown variant `"]
+                .iter()
+                .find_map(|p| message.strip_prefix(p))
+                .and_then(|r| r.split('`').next());
+            let moved = match (named.and_then(moved_key), named.and_then(removed)) {
+                (Some(to), _) => format!("; it is now {to}"),
+                (None, Some(r)) => format!(
+                    "; the rule `{}` was removed (docs/rules.md, \"Removed rules\")",
+                    r.name
+                ),
+                _ => String::new(),
+            };
             match (rule, key_at(text, line)) {
                 ("field-type", Some(key)) => err(format!(
                     "line {line}: field `{key}`: {message} [rule: {rule}]"
@@ -349,6 +348,26 @@ mod tests {
                 && e.ends_with("[rule: known-keys]"),
             "{e}"
         );
+        // A removed rule, by its name in a list, by its table or by its setting, says so.
+        for (text, line, name) in [
+            ("[planner]\npasses = [\"fan\", \"gv-miss\"]\n", 2, "gv-miss"),
+            ("[planner]\n\narea_order = \"latest\"\n", 3, "widest-first"),
+            (
+                "[planner.rules.tip-rotation]\nturns_rad = [0.1]\n",
+                1,
+                "tip-rotation",
+            ),
+        ] {
+            let e = Config::from_toml_str(text, "c.toml")
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.starts_with(&format!("c.toml: line {line}: unknown "))
+                    && e.contains(&format!("the rule `{name}` was removed"))
+                    && e.ends_with("[rule: known-keys]"),
+                "{e}"
+            );
+        }
     }
 
     #[test]

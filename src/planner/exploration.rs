@@ -54,11 +54,6 @@ pub struct PlannerCounters {
     pub answered_lines: u64,
     /// Tracing motions from an end of an area that no pass reached, before a `W3` verdict.
     pub end_traces: u64,
-    /// Areas one posture found whose probe turned about its tip to a second posture
-    /// (`tip-rotation`), whether or not the line that made then entered them.
-    pub tip_rotations: u64,
-    /// Areas one posture found whose probe could not turn about its tip: `Area(G) = 0`.
-    pub tip_rotations_blocked: u64,
     /// Get-clear ladders whose rungs all failed and that then moved the joint along the lid
     /// into the lid's column (a joint a trace left under a lip at a lid end).
     pub column_rungs: u64,

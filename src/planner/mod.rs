@@ -33,7 +33,7 @@ mod stepper;
 pub mod strategy;
 pub mod tracing;
 
-pub use config::{AreaOrder, Fallback, PassFamily, PlannerConfig, TracingLaw};
+pub use config::{Fallback, PassFamily, PlannerConfig, TracingLaw};
 pub use counted::CountingProbe;
 pub use exploration::{Case, CaseCounts, Exploration, FoundBy, PlannerCounters, Status};
 pub use explore::explore;

@@ -9,18 +9,6 @@
 pub use super::rules::{Fallback, PassFamily, RulesConfig};
 use serde::{Deserialize, Serialize};
 
-/// Which unknown area is taken next.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "kebab-case")]
-pub enum AreaOrder {
-    /// The widest (by chord) first, the latest registered among equals: large stretches are
-    /// explored before the budget can go into a corner that keeps splitting.
-    #[default]
-    Widest,
-    /// The latest registered first (depth-first, the paper's recursion).
-    Latest,
-}
-
 /// How a tracing motion leans the probe and drives its end joint (Theorem 4, or its mirror).
 ///
 /// Not a configuration key: the run's strategy sets it (`pulling` or `pushing`), so a record's
@@ -149,12 +137,10 @@ pub struct PlannerConfig {
     pub max_primitives: usize,
     /// Simulated-time budget of one run, seconds.
     pub max_sim_time_s: f64,
-    /// Which area is explored next.
-    pub area_order: AreaOrder,
     /// The pass families, in the order they are tried.
     pub passes: Vec<PassFamily>,
-    /// The fallbacks in use; `flush-close`, `end-traces` and `tip-rotation` are tried in this
-    /// order when no pass entered an area (`reinsert`, `felt-graze`, `tilted-retry` and
+    /// The fallbacks in use; `flush-close` and `end-traces` are tried in this order when no
+    /// pass entered an area (`reinsert`, `felt-graze`, `tilted-retry` and
     /// `wall-hug` act inside motions).
     pub fallbacks: Vec<Fallback>,
     /// What every pass line must satisfy.
@@ -182,7 +168,6 @@ impl Default for PlannerConfig {
             max_areas: 400,
             max_primitives: 6000,
             max_sim_time_s: 7200.0,
-            area_order: AreaOrder::Widest,
             passes: PassFamily::ALL.to_vec(),
             fallbacks: Fallback::ALL.to_vec(),
             lines: PassLinesConfig::default(),

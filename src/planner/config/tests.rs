@@ -39,10 +39,10 @@ fn the_default_is_valid_and_bad_values_are_named() {
             .contains("planner.motion.divide_frac")
     );
     let mut c = PlannerConfig::default();
-    c.rules.tip_rotation.turns_rad = vec![0.1, 0.0];
+    c.rules.end_traces.turns_rad = vec![0.1, -0.1];
     let e = c.validate().unwrap_err();
     assert!(
-        e.contains("planner.rules.tip-rotation.turns_rad") && e.contains("a turn"),
+        e.contains("planner.rules.end-traces.turns_rad") && e.contains("a turn"),
         "{e}"
     );
     let mut c = PlannerConfig::default();

@@ -235,7 +235,7 @@ mod tests {
 
     fn down_at(x: f64, accept: Acceptance) -> PassLine {
         PassLine {
-            family: PassFamily::LidDown,
+            family: PassFamily::AboveChord,
             on_lid: v2(x, 0.0),
             aim: v2(x, -1.0),
             accept,
@@ -305,7 +305,7 @@ mod tests {
         // A line crossing the chord near B at a grazing angle, landing on the chord's line 3 mm
         // past B (0.08 mm below it).
         let line = PassLine {
-            family: PassFamily::QuarterAims,
+            family: PassFamily::Fan,
             on_lid: v2(-0.155, -0.018),
             aim: v2(0.045, -0.02),
             accept: Acceptance::BeyondChord,
@@ -334,7 +334,7 @@ mod tests {
         assert!(!SCALE.accepts(&a, &down, floor));
         // A line that enters through the chord and stays a diameter clear of A meets the
         // pocket past A: that counts.
-        let slanted = beyond_chord(PassFamily::QuarterAims, v2(0.2877, 0.0), v2(0.3177, -0.02));
+        let slanted = beyond_chord(PassFamily::Fan, v2(0.2877, 0.0), v2(0.3177, -0.02));
         let under = v2(0.3327, -0.03);
         assert!(SCALE.crossed_chord(&a, &slanted, under));
         assert!(SCALE.accepts(&a, &slanted, under));

@@ -71,17 +71,6 @@ impl Evidence {
         let k = (0..3).rev().max_by_key(|&k| self.failed[k])?;
         Some(KINDS[k])
     }
-
-    /// The commonest failure of the drive itself (a motion that timed out, or was blocked
-    /// touching nothing), if any: unlike a move that met the surface, it says nothing of where
-    /// the surface is.
-    pub fn drive_failure(&self) -> Option<Reason> {
-        match (self.failed[1], self.failed[2]) {
-            (0, 0) => None,
-            (t, b) if t >= b => Some(Reason::PrimitiveTimeout),
-            _ => Some(Reason::MotionBlocked),
-        }
-    }
 }
 
 #[cfg(test)]
@@ -110,11 +99,6 @@ mod tests {
         assert_eq!(
             tally(3, &[MotionEnd::Blocked]).commonest_failure(),
             Some(Reason::MotionBlocked)
-        );
-        assert_eq!(tally(1, &[MotionEnd::Contact]).drive_failure(), None);
-        assert_eq!(
-            tally(1, &[MotionEnd::Contact, MotionEnd::Timeout]).drive_failure(),
-            Some(Reason::PrimitiveTimeout)
         );
         assert_eq!(tally(5, &[]).lacking(), None);
         assert_eq!(

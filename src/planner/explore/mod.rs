@@ -1,5 +1,6 @@
 //! The exploration loop, as the paper's phases, read top to bottom: for each lid, its unknown
-//! areas one at a time (widest first) until none is left or a budget runs out; for each area,
+//! areas one at a time (the latest registered first, the paper's recursion) until none is left
+//! or a budget runs out; for each area,
 //! the `W2` test and the known closure, Theorem 1's line (or `Area(G) = 0`), the entry search
 //! over the pass families, the rules before a `W3` verdict, the verdict on evidence, then the
 //! infinite-loop escape or the local concave point search (bisection) and tracing with the
@@ -25,7 +26,6 @@ mod run;
 mod trace;
 
 use super::area::{Area, Posture};
-use super::config::Fallback;
 use super::config::PlannerConfig;
 use super::exploration::Exploration;
 use super::known;
@@ -49,7 +49,7 @@ pub fn explore(
         let lid = Segment::new(a0, b0);
         let mut stack = vec![Area::lid(a0, b0)];
         let mut processed = 0;
-        while let Some(area) = run.next_area(&mut stack) {
+        while let Some(area) = stack.pop() {
             if run.over_budget() || processed >= run.cfg.max_areas {
                 stack.push(area);
                 run.out.unknown.append(&mut stack);
@@ -90,15 +90,10 @@ impl Run<'_> {
         }
         let repeat = self.repeats(&area);
         let Some(entry) = entry_of(&area, lid) else {
-            // One posture found both ends and `G` is a segment: unless the probe turns about
-            // its tip to a second posture that enters the area, `Area(G) = 0` and there is no
-            // other way in (paper 4.2.1). The verdict is geometry's when the turn was not tried
-            // or the probe met the surface turning; when the turn's motions failed it is none.
-            match self.rotated_entry(&area, lid, stack) {
-                Rescue::Entered(p) => self.enter_at(&area, lid, p, repeat, stack),
-                Rescue::Undecided(reason) => self.undecided(&area, reason),
-                Rescue::Closed(_) | Rescue::Done | Rescue::Nothing => self.w3(&area),
-            }
+            // One posture found both ends and `G` is a segment: `Area(G) = 0`, there is no way
+            // in (paper 4.2.1). The verdict is geometry's: the posture that found the ends was
+            // flown.
+            self.w3(&area);
             return;
         };
         let ctx = LineContext {
@@ -120,26 +115,11 @@ impl Run<'_> {
             }
             // No pass entered: the rules before a `W3` verdict, then the verdict on evidence.
             None => match self.before_w3(&area, lid, &found, stack) {
-                Rescue::Entered(p) => p,
                 Rescue::Nothing => return self.w3_on_evidence(&area, &before),
-                Rescue::Undecided(reason) => return self.undecided(&area, reason),
                 Rescue::Closed(_) | Rescue::Done => return,
             },
         };
         self.enter_at(&area, lid, first, repeat, stack);
-    }
-
-    /// `tip-rotation` where `Area(G) = 0` (when it is in use): `Entered` with the point its
-    /// line found, `Undecided` when its motions failed, else `Nothing`.
-    fn rotated_entry(&mut self, area: &Area, lid: Segment, stack: &mut Vec<Area>) -> Rescue {
-        if !self.cfg.uses(Fallback::TipRotation) {
-            return Rescue::Nothing;
-        }
-        let r = self.tip_rotation(area, lid, stack);
-        if matches!(r, Rescue::Entered(_)) {
-            self.out.found_by.fallback(Fallback::TipRotation);
-        }
-        r
     }
 
     /// Go on from `first`, a new point of `area` (seen `repeat` times before): the escape on

@@ -3,7 +3,7 @@
 //! left undecided; the budgets; and the stretch of a line clear of all the run knows.
 
 use super::super::area::{Area, Posture};
-use super::super::config::{AreaOrder, PlannerConfig};
+use super::super::config::PlannerConfig;
 use super::super::counted::CountingProbe;
 use super::super::exploration::{Exploration, FoundBy};
 use super::super::known;
@@ -79,13 +79,6 @@ impl<'a> Run<'a> {
             Some(Reason::BudgetSimTime)
         } else {
             None
-        }
-    }
-
-    pub(super) fn next_area(&self, stack: &mut Vec<Area>) -> Option<Area> {
-        match self.cfg.area_order {
-            AreaOrder::Widest => pop_widest(stack),
-            AreaOrder::Latest => stack.pop(),
         }
     }
 
@@ -173,16 +166,4 @@ impl<'a> Run<'a> {
         };
         known::clear_span(tip, dir, max_m, self.cfg.motion.slow_zone_m, known)
     }
-}
-
-/// Remove and return the widest area (by chord), the latest registered among equals.
-fn pop_widest(stack: &mut Vec<Area>) -> Option<Area> {
-    let i = (0..stack.len()).rev().max_by(|&i, &j| {
-        stack[i]
-            .width()
-            .partial_cmp(&stack[j].width())
-            .unwrap_or(std::cmp::Ordering::Equal)
-            .then(i.cmp(&j))
-    })?;
-    Some(stack.remove(i))
 }

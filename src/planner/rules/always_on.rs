@@ -41,7 +41,7 @@ pub(super) const RULES: &[Rule] = &[
         name: "inside-g",
         title: "Between the ends, inside `G`",
         group: Group::Acceptance,
-        what: "for `theorem1`, `gv-miss` and `quarter-aims` lines, a contact met before the \
+        what: "for `theorem1` lines, a contact met before the \
          chord also counts when it lies between the perpendiculars at the chord's ends \
          and within `eps` of `G`.",
         why: "a contour bulging over its chord cannot cross the probes that found its ends, so \
@@ -133,7 +133,7 @@ pub(super) const RULES: &[Rule] = &[
         title: "The evidence rule",
         group: Group::Evidence,
         what: "the loop counts the motions flown to decide an area (pass lines, the \
-         re-approaches and rotation steps of its fallbacks) and which failed as motions: \
+         re-approaches of its fallbacks) and which failed as motions: \
          a free move to the start that ended `Contact`, `Timeout` or `Blocked`, an \
          insertion that ended `Timeout` or `Blocked` touching nothing. If no pass or \
          fallback entered the area and more than half failed, or a budget ran out in its \
@@ -142,7 +142,7 @@ pub(super) const RULES: &[Rule] = &[
          `motion-blocked`) or the budget. An area into which no motion was flown at all \
          stays unknown too (`area-unflown`). The one `W3` verdict that needs no motion of \
          its own is the paper's `Area(G) = 0` (4.2.1): the posture that found both ends \
-         was flown, and `G` is a segment; `tip-rotation` tries to refute it first. A free \
+         was flown, and `G` is a segment. A free \
          move whose approach waypoints lie outside the arm's reach is not flown; it fails \
          as `approach-unreachable` (it says where the arm can go, not where the surface \
          is).",
@@ -174,8 +174,8 @@ pub(super) const RULES: &[Rule] = &[
         name: "answered-lines",
         title: "Answered lines are not flown",
         group: Group::Evidence,
-        what: "a line whose contact counts only beyond the chord (every family but `theorem1`, \
-         `gv-miss`, `quarter-aims`) and that meets traced `W1` more than \
+        what: "a line whose contact counts only beyond the chord (every family but `theorem1`) \
+         and that meets traced `W1` more than \
          `(motion.chord_tol_eps + same_point_eps_frac) · eps` before the chord is \
          skipped, counted in `answered_lines`, and recorded as evidence that happened.",
         why: "such an insertion would stop on known surface; nothing it could touch counts.",
@@ -344,14 +344,16 @@ pub(super) const RULES: &[Rule] = &[
         ),
     },
     Rule {
-        name: "widest-first",
-        title: "Widest first",
+        name: "latest-first",
+        title: "Latest first",
         group: Group::Order,
-        what: "the next area is the widest by chord, the latest registered among equals.",
-        why: "large unknown stretches are explored before the budget can go into a corner that \
-         keeps splitting into slivers.",
-        location: "`explore/run.rs` `pop_widest`, `Run::next_area`.",
-        switch: Switch::Setting(Setting::LatestFirst),
+        what: "the next area is the latest registered (the paper's depth-first recursion).",
+        why: "an area registered by a trace is next to where the tip is, so the arm moves least.",
+        location: "`explore/mod.rs` `explore` (the areas are a stack).",
+        switch: Switch::Core(
+            "The areas must be taken in some order; the paper's is the one left (the \
+         widest-first order carried nothing, see the removed rules).",
+        ),
     },
     Rule {
         name: "budgets",

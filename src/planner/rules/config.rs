@@ -1,25 +1,16 @@
 //! `[planner.rules]`: each rule's own parameters, in a table named after the rule
 //! (`[planner.rules.fan]`, `[planner.rules.wall-hug]`, …), with their checks.
 
-use super::{
-    above_chord, end_traces, fan, graze, lid_down, lid_to_middle, pivot, quarter_aims, reinsert,
-    tip_rotation, wall_hug,
-};
+use super::{above_chord, end_traces, fan, graze, lid_to_middle, pivot, reinsert, wall_hug};
 use serde::{Deserialize, Serialize};
 
 /// The parameters of the rules that have any, one table per rule.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields, default)]
 pub struct RulesConfig {
-    /// `quarter-aims`.
-    #[serde(rename = "quarter-aims")]
-    pub quarter_aims: quarter_aims::Params,
     /// `lid-to-middle`.
     #[serde(rename = "lid-to-middle")]
     pub lid_to_middle: lid_to_middle::Params,
-    /// `lid-down`.
-    #[serde(rename = "lid-down")]
-    pub lid_down: lid_down::Params,
     /// `above-chord`.
     #[serde(rename = "above-chord")]
     pub above_chord: above_chord::Params,
@@ -34,9 +25,6 @@ pub struct RulesConfig {
     /// `end-traces`.
     #[serde(rename = "end-traces")]
     pub end_traces: end_traces::Params,
-    /// `tip-rotation`.
-    #[serde(rename = "tip-rotation")]
-    pub tip_rotation: tip_rotation::Params,
     /// `wall-hug`.
     #[serde(rename = "wall-hug")]
     pub wall_hug: wall_hug::Params,
@@ -62,15 +50,12 @@ impl RulesConfig {
                 ..e
             })
         };
-        named("quarter-aims", self.quarter_aims.validate())?;
         named("lid-to-middle", self.lid_to_middle.validate())?;
-        named("lid-down", self.lid_down.validate())?;
         named("above-chord", self.above_chord.validate())?;
         named("fan", self.fan.validate())?;
         named("pivot", self.pivot.validate())?;
         named("graze", self.graze.validate())?;
         named("end-traces", self.end_traces.validate())?;
-        named("tip-rotation", self.tip_rotation.validate())?;
         named("wall-hug", self.wall_hug.validate(lean_rad))
     }
 }

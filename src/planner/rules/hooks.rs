@@ -1,9 +1,9 @@
 //! What the loop hands a rule, and what a rule hands back: the hook points' narrow contexts.
 //!
 //! - Inside a pass (`reinsert`, `felt-graze`): the probe alone, its sensors and primitives.
-//! - Before a `W3` verdict (`flush-close`, `end-traces`, `tip-rotation`): the area, the lid, and
-//!   [`Motions`], the few motions of the loop a rule may fly (a re-approach, a pass line, a trace
-//!   again) with the evidence and budget they count against; a [`Rescue`] back.
+//! - Before a `W3` verdict (`flush-close`, `end-traces`): the area, the pass's touch, and
+//!   [`Motions`], the one motion of the loop a rule may fly (a trace again from an end) with the
+//!   budget it counts against; a [`Rescue`] back.
 //! - Inside tracing (`tilted-retry`, `wall-hug`): how a trace ended ([`TraceEnd`]); a [`Retry`]
 //!   back, which the loop flies.
 //!
@@ -13,9 +13,7 @@ use super::super::area::{Area, Destination, Posture, v_side};
 use super::super::exploration::Case;
 use super::super::reason::Reason;
 use super::super::tracing::{TraceChoice, hugging, pulling_directions};
-use super::passes::PassLine;
 use crate::geometry::{Vec2, turned};
-use crate::probe::{MotionEnd, Probe};
 
 /// Which line a re-approach comes in on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -38,17 +36,12 @@ pub enum Touch {
 /// What a fallback made of an area no pass entered.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Rescue {
-    /// A point to enter the area from, as a pass would have given.
-    Entered(Posture),
     /// The area is closed like a `W2` area at this touch (which joins `W1`).
     Closed(Posture),
     /// The area was dealt with (traced into).
     Done,
     /// Nothing: the next fallback, or the `W3` verdict.
     Nothing,
-    /// The motions that should have decided the area failed (or a budget ran out): it stays
-    /// unknown for this reason.
-    Undecided(Reason),
 }
 
 /// How a rule's trace goes on from where its re-approach put the tip.
@@ -126,35 +119,12 @@ pub struct TraceEnd {
 
 /// The loop's motions a fallback before a `W3` verdict may fly, and what they count against.
 pub trait Motions {
-    /// A point in the evidence of the area's search (see [`Motions::drive_failure_since`]).
-    type Mark: Copy;
-    /// The probe: sensors and primitives.
-    fn probe(&mut self) -> &mut dyn Probe;
-    /// The world's smoothness scale, metres.
-    fn eps(&self) -> f64;
-    /// Where the evidence stands now.
-    fn mark(&self) -> Self::Mark;
-    /// Count a motion flown for the area's verdict, failed as `end` (`Timeout`, `Blocked`) or
-    /// not (`None`).
-    fn flown(&mut self, failed: Option<MotionEnd>);
-    /// The commonest way the motions since `mark` failed to drive, if that is why they told
-    /// nothing.
-    fn drive_failure_since(&self, mark: Self::Mark) -> Option<Reason>;
     /// The budget that has run out, if one has.
     fn budget(&self) -> Option<Reason>;
-    /// Whether the arm can put its end joint at `joint`.
-    fn within_reach(&self, joint: Vec2) -> bool;
-    /// Put the tip back on `p`'s point with the probe along `t`; the posture it landed in.
-    fn reapproach(&mut self, p: Posture, t: Vec2, line: Line, touch: Touch) -> Option<Posture>;
-    /// Fly `line` as a pass into `area`: its tip contact if it counts as a new point of the
-    /// area.
-    fn enters(&mut self, area: &Area, line: &PassLine) -> Option<Posture>;
     /// Fly `retry`'s re-approach and, if it put the tip back, trace on from there inside `area`
     /// (a trace from an end): whether that trace gained anything, `None` when the re-approach
     /// failed.
     fn trace_from_end(&mut self, area: &Area, retry: Retry) -> Option<bool>;
-    /// Count a tip rotation that turned (`true`) or could not turn (`false`).
-    fn count_tip_rotation(&mut self, turned: bool);
 }
 
 /// The sign of the turn of posture `p`'s line about its contact (`p.contact - joint` turned by a

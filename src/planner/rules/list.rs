@@ -1,6 +1,6 @@
 //! The rule list as Markdown (`docs/rules.md`), from the registry.
 
-use super::{Group, Setting, Switch, rules};
+use super::{Group, REMOVED, Switch, rules};
 use std::fmt::Write;
 
 /// The rule list as Markdown (`docs/rules.md`).
@@ -47,11 +47,6 @@ pub fn markdown() -> String {
                     f.name(),
                     f.name()
                 ),
-                Switch::Setting(Setting::LatestFirst) => format!(
-                    "`{}`; measured: row `widest-first` of the ablation table in \
-                     [results](results.md#ablation).",
-                    Setting::LatestFirst.text()
-                ),
                 Switch::Setting(setting) => {
                     format!("`{}` (a rig setting: no ablation row).", setting.text())
                 }
@@ -62,6 +57,30 @@ pub fn markdown() -> String {
             };
             let _ = writeln!(s, "{}\n", wrap(&format!("- **Switch**: {switch}"), "  "));
         }
+    }
+    let _ = writeln!(
+        s,
+        "\n## {}. Removed rules\n\n{}\n",
+        Group::ALL.len() + 1,
+        wrap(
+            "Rules the planner had and no longer has. A configuration that still names one (or \
+             sets one of its parameters) is an error that says so; a results file that does is \
+             read without it.",
+            ""
+        )
+    );
+    for r in REMOVED {
+        let _ = writeln!(s, "### `{}`\n", r.name);
+        let _ = writeln!(
+            s,
+            "{}",
+            wrap(&format!("- **What it did**: {}", r.what), "  ")
+        );
+        let _ = writeln!(
+            s,
+            "{}\n",
+            wrap(&format!("- **Why it went**: {}", r.why), "  ")
+        );
     }
     s.truncate(s.trim_end().len());
     s.push('\n');

@@ -20,18 +20,15 @@ mod fan;
 mod felt_graze;
 mod flush_close;
 mod graze;
-mod gv_miss;
 pub mod hooks;
-mod lid_down;
 mod lid_to_middle;
 mod list;
 pub mod passes;
 mod pivot;
-mod quarter_aims;
 mod reinsert;
+mod removed;
 mod theorem1;
 mod tilted_retry;
-mod tip_rotation;
 mod wall_hug;
 
 pub use config::{Invalid, RulesConfig};
@@ -41,11 +38,11 @@ pub use felt_graze::felt_graze;
 pub use flush_close::flush_close;
 pub use list::markdown;
 pub use reinsert::reinsert;
+pub use removed::{REMOVED, Removed, removed};
 pub use tilted_retry::tilted_retry;
-pub use tip_rotation::tip_rotation;
 pub use wall_hug::wall_hug;
 
-use super::config::{AreaOrder, PlannerConfig};
+use super::config::PlannerConfig;
 use serde::{Deserialize, Serialize};
 
 /// A rule's entry in the registry: what it does, why, where (each rule file has one).
@@ -88,14 +85,8 @@ named_rules! {
     pub enum PassFamily {
         /// Theorem 1's line: through the middle of `lid ∩ G ∩ V` towards the middle of `AB`.
         Theorem1 => "theorem1",
-        /// When the lid misses `G ∩ V`: from the lid point nearest `AB`'s middle towards it.
-        GvMiss => "gv-miss",
-        /// From Theorem 1's lid point towards the quarter points of `AB`.
-        QuarterAims => "quarter-aims",
         /// From points spread along the lid towards `AB`'s middle.
         LidToMiddle => "lid-to-middle",
-        /// Straight in (along the lid's inward normal) from points of the lid.
-        LidDown => "lid-down",
         /// Straight in above points of the area's own chord.
         AboveChord => "above-chord",
         /// A fan of lines from across the lid through points all along `AB`.
@@ -123,13 +114,6 @@ named_rules! {
         FlushClose => "flush-close",
         /// Before a `W3` verdict: trace from each end's posture towards the other end.
         EndTraces => "end-traces",
-        /// Before a `W3` verdict on an area whose two ends one probe posture found (its tip on one,
-        /// its side along the other), or when `Area(G) = 0`: the paper's second posture
-        /// (Definition 1). The probe turns about its tip, joint to the free side, by the widest of
-        /// `trace.tip_rotation_turns_rad` it reaches; Theorem 1's line of the `G` that makes is
-        /// flown. No turn reached: `Area(G) = 0` stands if the turn met the surface or the arm
-        /// cannot take the posture; a turn whose moves failed leaves the area unknown.
-        TipRotation => "tip-rotation",
         /// Inside tracing: a trace whose tip lifted off at once is tried again with the probe tilted.
         TiltedRetry => "tilted-retry",
         /// Inside tracing: a first trace whose probe's side met the surface at once (the probe lay
@@ -144,10 +128,7 @@ impl PassFamily {
     pub fn rule(self) -> Rule {
         let info = match self {
             PassFamily::Theorem1 => theorem1::INFO,
-            PassFamily::GvMiss => gv_miss::INFO,
-            PassFamily::QuarterAims => quarter_aims::INFO,
             PassFamily::LidToMiddle => lid_to_middle::INFO,
-            PassFamily::LidDown => lid_down::INFO,
             PassFamily::AboveChord => above_chord::INFO,
             PassFamily::Fan => fan::INFO,
             PassFamily::Pivot => pivot::INFO,
@@ -165,7 +146,6 @@ impl Fallback {
             Fallback::FeltGraze => felt_graze::INFO,
             Fallback::FlushClose => flush_close::INFO,
             Fallback::EndTraces => end_traces::INFO,
-            Fallback::TipRotation => tip_rotation::INFO,
             Fallback::TiltedRetry => tilted_retry::INFO,
             Fallback::WallHug => wall_hug::INFO,
         };
@@ -246,10 +226,10 @@ impl Group {
                  not flown: it would lay the probe along the shoulders."
             }
             Group::Fallbacks => {
-                "`reinsert` and `felt-graze` act inside a pass; `flush-close`, `end-traces` and \
-                 `tip-rotation` are tried in this order when no pass entered an area (the first \
-                 that deals with it ends the search; only then is the area `W3`, and only on \
-                 evidence); `tilted-retry` and `wall-hug` act inside tracing. Each is one file of \
+                "`reinsert` and `felt-graze` act inside a pass; `flush-close` and `end-traces` \
+                 are tried in this order when no pass entered an area (the first that deals with \
+                 it ends the search; only then is the area `W3`, and only on evidence); \
+                 `tilted-retry` and `wall-hug` act inside tracing. Each is one file of \
                  `planner/rules/`, its parameters in `[planner.rules.NAME]`."
             }
             Group::Acceptance => {
@@ -283,8 +263,6 @@ pub enum Switch {
 /// A setting that switches a rule off.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Setting {
-    /// `planner.area_order = "latest"`: the paper's depth-first recursion instead of widest-first.
-    LatestFirst,
     /// `rig.approach_speed_mps = 0`: every insertion at the slow insertion speed (a rig setting,
     /// so not an ablation variant of the planner).
     NoFastApproach,
@@ -294,7 +272,6 @@ impl Setting {
     /// The setting as it is written in a configuration file.
     pub fn text(self) -> &'static str {
         match self {
-            Setting::LatestFirst => "planner.area_order = \"latest\"",
             Setting::NoFastApproach => "rig.approach_speed_mps = 0",
         }
     }
@@ -347,9 +324,6 @@ impl Rule {
         match self.switch {
             Switch::Pass(p) if cfg.passes.contains(&p) => c.passes.retain(|&q| q != p),
             Switch::Fallback(f) if cfg.uses(f) => c.fallbacks.retain(|&g| g != f),
-            Switch::Setting(Setting::LatestFirst) if cfg.area_order == AreaOrder::Widest => {
-                c.area_order = AreaOrder::Latest
-            }
             _ => return None,
         }
         Some(c)
@@ -413,8 +387,6 @@ mod tests {
         assert_eq!(fan.passes.len(), full.passes.len() - 1);
         let hug = find("wall-hug").unwrap().left_out(&full).unwrap();
         assert!(!hug.uses(Fallback::WallHug));
-        let latest = find("widest-first").unwrap().left_out(&full).unwrap();
-        assert_eq!(latest.area_order, AreaOrder::Latest);
         // Already out: no variant.
         assert_eq!(find("fan").unwrap().left_out(&fan), None);
         for name in ["evidence", "fast-approach", "preload-wait"] {

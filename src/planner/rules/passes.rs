@@ -38,22 +38,14 @@ impl PassLine {
     }
 }
 
-/// Theorem 1's line into an area, and whether it is the real one or the `gv-miss` stand-in.
+/// Theorem 1's line into an area, if the lid has one.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Entry {
     /// The line of Theorem 1.
     Theorem1(InitialPass),
-    /// The lid misses `G ∩ V`: from the lid point nearest `AB`'s middle towards it.
-    GvMiss(InitialPass),
-}
-
-impl Entry {
-    /// The line, whichever it is.
-    pub fn pass(&self) -> InitialPass {
-        match *self {
-            Entry::Theorem1(p) | Entry::GvMiss(p) => p,
-        }
-    }
+    /// The lid misses `G ∩ V` (the postures lie barely above the lid): only the other families
+    /// have lines.
+    LidMissesGv,
 }
 
 /// What the families are made from.
@@ -65,7 +57,7 @@ pub struct LineContext<'a> {
     pub lid: Segment,
     /// The world's smoothness scale, metres.
     pub eps: f64,
-    /// Theorem 1's line (or its stand-in).
+    /// Theorem 1's line, if the lid has one.
     pub entry: Entry,
     /// Smallest sine of the angle between a pass line and the lid for it to be tried (the
     /// families that test it themselves).
@@ -88,20 +80,13 @@ impl LineContext<'_> {
     }
 }
 
-/// Theorem 1's line into `area`, or its stand-in when the lid misses `G ∩ V` (the postures
-/// leave it barely above the lid: aim at `AB`'s middle from the lid point nearest to it, and
-/// let the passes decide); `None` when `Area(G) = 0`.
+/// Theorem 1's line into `area` (or that the lid misses `G ∩ V`, and the other families decide);
+/// `None` when `Area(G) = 0`.
 pub fn entry_of(area: &Area, lid: Segment) -> Option<Entry> {
     match (initial_pass(area, lid), g_region(area)) {
         (Some(p), _) => Some(Entry::Theorem1(p)),
         (None, GRegion::Segment) => None,
-        (None, _) => {
-            let mid = (area.a + area.b) * 0.5;
-            Some(Entry::GvMiss(InitialPass {
-                on_lid: lid.closest_point(mid),
-                aim: mid,
-            }))
-        }
+        (None, _) => Some(Entry::LidMissesGv),
     }
 }
 
@@ -119,15 +104,10 @@ pub fn candidate_lines(
 
 /// The lines of one family; degenerate (zero-length) lines are left out.
 pub fn lines(family: PassFamily, ctx: &LineContext, k: &RulesConfig) -> Vec<PassLine> {
-    use super::{
-        above_chord, fan, graze, gv_miss, lid_down, lid_to_middle, pivot, quarter_aims, theorem1,
-    };
+    use super::{above_chord, fan, graze, lid_to_middle, pivot, theorem1};
     let made = match family {
         PassFamily::Theorem1 => theorem1::lines(ctx),
-        PassFamily::GvMiss => gv_miss::lines(ctx),
-        PassFamily::QuarterAims => quarter_aims::lines(ctx, &k.quarter_aims),
         PassFamily::LidToMiddle => lid_to_middle::lines(ctx, &k.lid_to_middle),
-        PassFamily::LidDown => lid_down::lines(ctx, &k.lid_down),
         PassFamily::AboveChord => above_chord::lines(ctx, &k.above_chord),
         PassFamily::Fan => fan::lines(ctx, &k.fan),
         PassFamily::Pivot => pivot::lines(ctx, &k.pivot),
@@ -135,9 +115,7 @@ pub fn lines(family: PassFamily, ctx: &LineContext, k: &RulesConfig) -> Vec<Pass
     };
     // Theorem 1's lines aim at the chord itself; the others count only beyond it.
     let accept = match family {
-        PassFamily::Theorem1 | PassFamily::GvMiss | PassFamily::QuarterAims => {
-            Acceptance::BetweenEnds
-        }
+        PassFamily::Theorem1 => Acceptance::BetweenEnds,
         _ => Acceptance::BeyondChord,
     };
     made.into_iter()
@@ -187,41 +165,24 @@ mod tests {
     }
 
     #[test]
-    fn theorem1_and_its_stand_in_exclude_each_other() {
+    fn theorem1_has_its_line_only_where_the_lid_meets_g_and_v() {
         let (area, lid, cfg) = fixture();
         let t = ctx(&area, lid, Entry::Theorem1(entry()));
-        assert_eq!(lines(PassFamily::Theorem1, &t, &cfg).len(), 1);
-        assert!(lines(PassFamily::GvMiss, &t, &cfg).is_empty());
-        let g = ctx(&area, lid, Entry::GvMiss(entry()));
-        assert!(lines(PassFamily::Theorem1, &g, &cfg).is_empty());
-        let l = lines(PassFamily::GvMiss, &g, &cfg);
+        let l = lines(PassFamily::Theorem1, &t, &cfg);
         assert_eq!(l.len(), 1);
         assert_eq!(l[0].accept, Acceptance::BetweenEnds);
-        assert!((l[0].direction() - v2(0.0, -1.0)).norm() < 1e-12);
-    }
-
-    #[test]
-    fn quarter_aims_start_at_theorem1s_lid_point_and_hit_the_quarters() {
-        let (area, lid, cfg) = fixture();
-        let l = lines(
-            PassFamily::QuarterAims,
-            &ctx(&area, lid, Entry::Theorem1(entry())),
-            &cfg,
-        );
-        assert_eq!(l.len(), 2);
-        assert!(l.iter().all(|l| l.on_lid == v2(-0.03, 0.0)));
-        assert!((l[0].aim - v2(-0.045, -0.0575)).norm() < 1e-12);
-        assert!((l[1].aim - v2(-0.015, -0.0725)).norm() < 1e-12);
+        let miss = ctx(&area, lid, Entry::LidMissesGv);
+        assert!(lines(PassFamily::Theorem1, &miss, &cfg).is_empty());
+        assert!(!lines(PassFamily::Fan, &miss, &cfg).is_empty());
     }
 
     #[test]
     fn straight_in_lines_are_normal_to_the_lid() {
         let (area, lid, cfg) = fixture();
         let c = ctx(&area, lid, Entry::Theorem1(entry()));
-        let down = lines(PassFamily::LidDown, &c, &cfg);
         let above = lines(PassFamily::AboveChord, &c, &cfg);
-        assert_eq!((down.len(), above.len()), (2, 3));
-        for l in down.iter().chain(&above) {
+        assert_eq!(above.len(), 3);
+        for l in &above {
             assert!((l.direction() - v2(0.0, -1.0)).norm() < 1e-12);
             assert!(l.on_lid.y.abs() < 1e-12);
             assert_eq!(l.accept, Acceptance::BeyondChord);

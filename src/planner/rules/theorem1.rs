@@ -14,10 +14,10 @@ pub(super) const INFO: Info = Info {
     location: "`planner/rules/theorem1.rs`; `regions::initial_pass`.",
 };
 
-/// The line, when the area has Theorem 1's (not its `gv-miss` stand-in).
+/// The line, when the lid meets `G ∩ V`.
 pub(super) fn lines(ctx: &LineContext) -> Vec<(Vec2, Vec2)> {
     match ctx.entry {
         Entry::Theorem1(p) => vec![(p.on_lid, p.aim)],
-        Entry::GvMiss(_) => vec![],
+        Entry::LidMissesGv => vec![],
     }
 }
