@@ -35,17 +35,13 @@ pub(super) fn migrated<T: serde::de::DeserializeOwned>(body: &str) -> Option<T> 
 
 /// Drop the settings and parameters of the removed rules from a header's `planner` settings.
 fn drop_removed_keys(planner: &mut Value) {
-    for key in REMOVED.iter().flat_map(|r| r.keys) {
-        let (table, k) = match key.split_once(['.', ' ']) {
-            Some((t, k)) => (Some(t), k),
-            None => (None, *key),
+    for path in REMOVED.iter().flat_map(|r| r.keys) {
+        let (table, key) = match path.split_once('.') {
+            Some((t, k)) => (planner.get_mut(t), k),
+            None => (Some(&mut *planner), *path),
         };
-        let t = match table {
-            Some(t) => planner.get_mut(t),
-            None => Some(&mut *planner),
-        };
-        if let Some(t) = t.and_then(Value::as_object_mut) {
-            t.remove(k);
+        if let Some(t) = table.and_then(Value::as_object_mut) {
+            t.remove(key);
         }
     }
 }

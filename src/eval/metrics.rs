@@ -93,11 +93,11 @@ pub fn score(world: &World, touch: &Touchability, exp: &Exploration) -> Metrics 
             segs.push(Segment::new(line[0], line[0]));
         }
     }
+    let w1_segs = segs.len();
     for s in &exp.w2 {
         segs.push(Segment::new(s[0], s[1]));
     }
     let near = |p: Vec2| segs.iter().any(|s| s.distance_to(p) <= tol);
-    let w1_segs = segs.len() - exp.w2.len();
     let traced = |p: Vec2| segs[..w1_segs].iter().any(|s| s.distance_to(p) <= tol);
     let mut m = Metrics {
         contour_length_m: touch.contour_length_m(),

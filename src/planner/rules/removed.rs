@@ -11,8 +11,8 @@ pub struct Removed {
     pub what: &'static str,
     /// Why it went: what leaving it out measurably changed.
     pub why: &'static str,
-    /// Where a configuration set it or its parameters (`table key`, `table` for a whole table),
-    /// each relative to `planner`.
+    /// Where a configuration set it or its parameters, as paths under `planner` (`TABLE.KEY`,
+    /// `rules.NAME` for a whole table, `KEY` for a setting of `planner` itself).
     pub keys: &'static [&'static str],
 }
 
@@ -34,13 +34,13 @@ pub const REMOVED: [Removed; 7] = [
         name: "quarter-aims",
         what: "a pass family: from Theorem 1's lid point towards the quarter points of `AB`.",
         why: LEFT_OUT,
-        keys: &["rules.quarter-aims", "lines quarter_aims"],
+        keys: &["rules.quarter-aims", "lines.quarter_aims"],
     },
     Removed {
         name: "lid-down",
         what: "a pass family: straight in (along the lid's inward normal) from points of the lid.",
         why: LEFT_OUT,
-        keys: &["rules.lid-down", "lines lid_down"],
+        keys: &["rules.lid-down", "lines.lid_down"],
     },
     Removed {
         name: "tip-rotation",
@@ -48,7 +48,7 @@ pub const REMOVED: [Removed; 7] = [
                probe turned about its tip to a second posture and flew Theorem 1's line of the \
                `G` that made.",
         why: LEFT_OUT,
-        keys: &["rules.tip-rotation", "trace tip_rotation_turns_rad"],
+        keys: &["rules.tip-rotation", "trace.tip_rotation_turns_rad"],
     },
     Removed {
         name: "widest-first",
@@ -71,14 +71,14 @@ pub const REMOVED: [Removed; 7] = [
     },
 ];
 
-/// The removed rule named `name`, or the one a configuration key (`planner.KEY` or
-/// `planner.TABLE.KEY`, given as its last part or as `TABLE KEY`) belonged to.
+/// The removed rule named `name_or_key`, or the one a configuration key (its path under
+/// `planner`, or the path's last part) belonged to.
 pub fn removed(name_or_key: &str) -> Option<&'static Removed> {
     REMOVED.iter().find(|r| {
         r.name == name_or_key
             || r.keys
                 .iter()
-                .any(|k| *k == name_or_key || k.rsplit([' ', '.']).next() == Some(name_or_key))
+                .any(|k| *k == name_or_key || k.rsplit('.').next() == Some(name_or_key))
     })
 }
 
