@@ -240,13 +240,13 @@ fn a_sweep_writes_rows_a_plot_and_the_recommended_band() {
     assert_eq!(rows.len(), 1 + 12, "header and one row per grid point");
     assert!(
         rows[0].starts_with(
-            "strategy,mu_s,mu_k,tau0,lean_deg,drive,runs,successes,success_rate,success_lo"
+            "strategy,mu_s,mu_k,tau0,lean_deg,drive,sensing,runs,successes,success_rate,success_lo"
         ),
         "{}",
         rows[0]
     );
     assert!(
-        rows[1].starts_with("pulling,0.3,0.24,0.2,45.0,stiff,2,"),
+        rows[1].starts_with("pulling,0.3,0.24,0.2,45.0,stiff,ideal,2,"),
         "{}",
         rows[1]
     );

@@ -1,4 +1,4 @@
-//! `pullsense sweep`'s lean and drive axes end to end: the grid order and the CSV columns, the
+//! `pullsense sweep`'s lean, drive and sensing axes end to end: the grid order and the CSV columns, the
 //! lean reaching the naive baseline's follower, the one-line refusals of bad values, a sharded
 //! and resumed lean sweep that merges to the one-machine sweep, and the jam map and stick-slip
 //! pictures.
@@ -73,14 +73,7 @@ fn lean_and_drive_are_grid_axes_and_csv_columns() {
     assert_eq!(
         head[..8],
         [
-            "strategy",
-            "mu_s",
-            "mu_k",
-            "tau0",
-            "lean_deg",
-            "drive",
-            "runs",
-            "successes"
+            "strategy", "mu_s", "mu_k", "tau0", "lean_deg", "drive", "sensing", "runs"
         ]
     );
     assert_eq!(head.last().unwrap(), "wall_time_mean_s");
@@ -412,4 +405,74 @@ fn the_drive_axis_reaches_the_rig() {
     }
     let st = std::fs::read_to_string(&slip).unwrap();
     assert!(st.starts_with("<svg") && st.contains("pulling, compliant drive"));
+}
+
+#[test]
+fn the_sensing_axis_reaches_the_rig_and_other_commands_take_one_profile() {
+    // Physics on a short budget: enough motions for the skin's noise and debounce to show.
+    let dir = common::scratch("sensing");
+    let config = dir.join("short.toml");
+    std::fs::write(&config, "[planner]\nmax_primitives = 12\n").unwrap();
+    let out = dir.join("n.csv");
+    let runs = dir.join("n.runs.jsonl");
+    let o = pullsense(&[
+        "--config",
+        s(&config),
+        "--sensing",
+        "ideal,skin-arm*2",
+        "sweep",
+        "--worlds",
+        "worlds/v-groove.toml",
+        "--threads",
+        "1",
+        "--mu-s",
+        "0.6",
+        "--tau0",
+        "0.2,0.3",
+        "--out",
+        s(&out),
+    ]);
+    ok(&o);
+    let (head, rows) = csv(&out);
+    let col = |name: &str| head.iter().position(|h| h == name).unwrap();
+    // Sensing is outside the friction and tau0 axes: both tau0 under ideal, then under the skin.
+    let cells: Vec<(&str, &str)> = rows
+        .iter()
+        .map(|r| (r[col("sensing")].as_str(), r[col("tau0")].as_str()))
+        .collect();
+    assert_eq!(
+        cells,
+        [
+            ("ideal", "0.2"),
+            ("ideal", "0.3"),
+            ("skin-arm*2", "0.2"),
+            ("skin-arm*2", "0.3")
+        ]
+    );
+    // Each run records the profile it ran under, and the skin changes what the runs do.
+    let recorded: Vec<String> = std::fs::read_to_string(&runs)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let v: serde_json::Value = serde_json::from_str(l).unwrap();
+            v["sensing"].as_str().unwrap().to_string()
+        })
+        .collect();
+    assert_eq!(recorded, ["ideal", "ideal", "skin-arm*2", "skin-arm*2"]);
+    let sim = |i: usize| rows[i][col("sim_time_mean_s")].clone();
+    assert!(sim(0) != sim(2) || sim(1) != sim(3), "{rows:?}");
+    let stdout = text(&o.stdout);
+    assert!(stdout.contains("sensing skin-arm*2:"), "{stdout}");
+    // A list is a sweep's axis; a batch takes one profile.
+    let o = pullsense(&[
+        "--sensing",
+        "ideal,skin-arm",
+        "batch",
+        "--worlds",
+        "worlds/v-groove.toml",
+        "--out",
+        s(&dir.join("b.jsonl")),
+    ]);
+    refused(&o, &["--sensing", "2 profiles", "sweep"]);
 }

@@ -71,8 +71,13 @@ impl fmt::Display for Band {
             .collect();
         write!(
             f,
-            "{} mu_s {} mu_k {} drive {}: best {:.1}%; (tau0 N·m, lean °) in {{{}}}; fastest tau0 {} N·m lean {}° ({:.1} s sim per run)",
+            "{}{} mu_s {} mu_k {} drive {}: best {:.1}%; (tau0 N·m, lean °) in {{{}}}; fastest tau0 {} N·m lean {}° ({:.1} s sim per run)",
             s.strategy,
+            if s.sensing == "ideal" {
+                String::new()
+            } else {
+                format!(" sensing {}", s.sensing)
+            },
             s.mu_s,
             s.mu_k,
             s.drive,

@@ -4,7 +4,7 @@
 
 use super::BatchRecord;
 use super::race::{Outcome, Race, RaceRules};
-use super::sweep::{GridPoint, drive_name};
+use super::sweep::{GridPoint, drive_name, sensing_name};
 use crate::config::SuccessCriteria;
 
 /// One setting's verdict.
@@ -38,6 +38,7 @@ pub fn paired_bands(
     };
     let same_setting = |a: &GridPoint, b: &GridPoint| {
         a.strategy == b.strategy
+            && a.sensing == b.sensing
             && a.drive == b.drive
             && a.mu_s == b.mu_s
             && a.mu_k == b.mu_k
@@ -79,8 +80,9 @@ pub fn paired_bands(
         let g = &points[group[0]];
         out.push(PairedBand {
             setting: format!(
-                "{}, {} drive, lean {}°, mu_s {} / mu_k {}",
+                "{}, {}{} drive, lean {}°, mu_s {} / mu_k {}",
                 g.strategy,
+                sensed(g.sensing),
                 drive_name(g.drive),
                 g.lean_deg,
                 g.mu_s,
@@ -90,6 +92,14 @@ pub fn paired_bands(
         });
     }
     out
+}
+
+/// `sensing skin-arm, ` for a sensor profile other than the noise-free one, else nothing.
+fn sensed(s: Option<crate::config::Sensing>) -> String {
+    match sensing_name(s).as_str() {
+        "ideal" => String::new(),
+        name => format!("sensing {name}, "),
+    }
 }
 
 #[cfg(test)]

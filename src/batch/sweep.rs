@@ -1,18 +1,22 @@
-//! Sweeps: a grid of strategies, drives, friction settings, leans and reference torques over a
-//! set of worlds, and one summary row per grid point.
+//! Sweeps: a grid of strategies, sensor profiles, drives, friction settings, leans and reference
+//! torques over a set of worlds, and one summary row per grid point.
 
 use super::{BatchRecord, Summary, round_sig};
-use crate::config::{Drive, SuccessCriteria};
+use crate::config::{Drive, Sensing, SuccessCriteria};
 use crate::eval::{RunRecord, Strategy};
 use serde::{Deserialize, Serialize};
 
-/// One grid point. A sweep's grid runs in this nesting order, outermost first: strategy, drive,
-/// friction setting `(mu_s, mu_k)`, lean, `tau0` (so grid point `p` holds the runs with index
-/// `p · worlds + w`).
+/// One grid point. A sweep's grid runs in this nesting order, outermost first: strategy, sensor
+/// profile, drive, friction setting `(mu_s, mu_k)`, lean, `tau0` (so grid point `p` holds the
+/// runs with index `p · worlds + w`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct GridPoint {
     /// The planner.
     pub strategy: Strategy,
+    /// The sensor profile whose levels the rig's sensor fields carry (`None`: levels of no
+    /// profile, a configuration's own).
+    #[serde(default)]
+    pub sensing: Option<Sensing>,
     /// The rig's Cartesian gain set.
     pub drive: Drive,
     /// Static friction.
@@ -34,6 +38,7 @@ impl GridPoint {
         let c = &settings.config;
         GridPoint {
             strategy: settings.strategy,
+            sensing: Sensing::identify(&c.rig),
             drive: c.rig.drive,
             mu_s: c.rig.mu_s,
             mu_k: c.rig.mu_k,
@@ -41,6 +46,16 @@ impl GridPoint {
             tau0: c.rig.tau0_nm,
         }
     }
+}
+
+/// A sensor profile's name in CSV rows and reports (`ideal`, `skin-arm*2`, …; `custom` for
+/// levels of no profile).
+pub fn sensing_name(sensing: Option<Sensing>) -> String {
+    sensing.map_or_else(|| "custom".to_string(), |s| s.to_string())
+}
+
+fn ideal() -> String {
+    "ideal".to_string()
 }
 
 /// A drive's name in CSV rows and reports (`stiff`, `compliant`), as in the config file.
@@ -113,6 +128,9 @@ pub struct SweepRow {
     pub lean_deg: f64,
     /// `stiff` or `compliant`.
     pub drive: String,
+    /// The sensor profile (see [`sensing_name`]); `ideal` in rows from before it was an axis.
+    #[serde(default = "ideal")]
+    pub sensing: String,
     /// Runs at this point.
     pub runs: u64,
     /// Successful runs.
@@ -154,6 +172,8 @@ pub struct SweepRow {
 pub struct Setting {
     /// The strategy.
     pub strategy: String,
+    /// The sensor profile.
+    pub sensing: String,
     /// Static friction.
     pub mu_s: f64,
     /// Kinetic friction.
@@ -167,6 +187,7 @@ impl SweepRow {
     pub fn setting(&self) -> Setting {
         Setting {
             strategy: self.strategy.clone(),
+            sensing: self.sensing.clone(),
             mu_s: self.mu_s,
             mu_k: self.mu_k,
             drive: self.drive.clone(),
@@ -211,6 +232,7 @@ pub fn sweep_rows(
                 tau0: g.tau0,
                 lean_deg: g.lean_deg,
                 drive: drive_name(g.drive).to_string(),
+                sensing: sensing_name(g.sensing),
                 runs: s.runs,
                 successes: s.successes,
                 success_rate: s.success_rate,
@@ -247,6 +269,7 @@ pub(crate) fn test_row(
         tau0,
         lean_deg,
         drive: drive.to_string(),
+        sensing: ideal(),
         runs: 10,
         successes: 10,
         success_rate: 1.0,

@@ -54,9 +54,10 @@ pub struct Cli {
     /// Sensor profile, overriding the config's sensor fields: ideal (noise-free, the default),
     /// skin-arm (joint-torque sensing and a tactile skin), or one of its effects alone
     /// (force-noise, position-noise, encoder-noise, torque-noise, tactile-rate); PROFILE*K for
-    /// K times the noise and 1/K the tactile rate. See docs/sensing.md.
-    #[arg(long, global = true, value_name = "PROFILE")]
-    sensing: Option<pullsense::sim::Sensing>,
+    /// K times the noise and 1/K the tactile rate. `sweep` takes a comma-separated list, one
+    /// grid axis. See docs/sensing.md.
+    #[arg(long, global = true, value_name = "PROFILE", value_delimiter = ',')]
+    sensing: Vec<pullsense::sim::Sensing>,
     /// No progress and no notes on stderr (results and errors still print).
     #[arg(short, long, global = true)]
     quiet: bool,
@@ -164,16 +165,24 @@ fn one_line(e: &anyhow::Error) -> String {
 fn run(cli: Cli) -> anyhow::Result<i32> {
     progress::set_quiet(cli.quiet);
     let mut config = io::load_config(cli.config.as_deref())?;
-    if let Some(sensing) = cli.sensing {
+    // A sweep takes its profiles as a grid axis; every other command takes one.
+    let sweep = matches!(cli.command, Command::Sweep(_));
+    if cli.sensing.len() > 1 && !sweep {
+        return Err(io::bad(format!(
+            "command line: --sensing: {} profiles given (rule: a list of profiles is a grid axis of `sweep`; other commands take one)",
+            cli.sensing.len()
+        )));
+    }
+    if let (false, Some(sensing)) = (sweep, cli.sensing.first()) {
         sensing.apply(&mut config.rig);
     }
-    let config_given = cli.config.is_some() || cli.sensing.is_some();
+    let config_given = cli.config.is_some() || !cli.sensing.is_empty();
     match cli.command {
         Command::World(cmd) => world_cmd::run(cmd, &config),
         Command::Rig(cmd) => rig_cmd::run(cmd, &config),
         Command::Run(args) => run_cmd::run(args, &config),
         Command::Batch(args) => batch_cmd::run(args, &config),
-        Command::Sweep(args) => sweep_cmd::run(*args, &config),
+        Command::Sweep(args) => sweep_cmd::run(*args, &config, &cli.sensing),
         Command::Tune(args) => tune_cmd::run(*args, &config),
         Command::Ablate(args) => ablate_cmd::run(args, &config),
         Command::Merge(args) => merge_cmd::run(args, &config),

@@ -1,5 +1,5 @@
-//! `pullsense sweep`: a grid of strategies × drives × friction settings × leans × reference
-//! torques over a set of worlds, as CSV and pictures, with the recommended band per setting.
+//! `pullsense sweep`: a grid of strategies × sensor profiles × drives × friction settings × leans
+//! × reference torques over a set of worlds, as CSV and pictures, with the recommended band per setting.
 
 use super::batch_cmd::{Execution, execute, report_failures, write_summary_json};
 use super::io::bad;
@@ -11,7 +11,7 @@ use super::sweep_report::{Pictures, report};
 use super::world_spec;
 use clap::Args;
 use pullsense::batch::{BatchJob, BatchTag, ResultsKind, Shard, sweep_rows};
-use pullsense::config::Config;
+use pullsense::config::{Config, Sensing};
 use pullsense::eval::{Backend, RunSettings, Strategy};
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -80,8 +80,10 @@ pub struct SweepArgs {
     shard: ShardFlag,
 }
 
-pub fn run(args: SweepArgs, config: &Config) -> anyhow::Result<i32> {
-    let grid = grid(&args.grid, config)?;
+/// The sweep of `args` over `config`, with `sensings` as its sensor-profile axis (empty: the
+/// config's own sensor fields).
+pub fn run(args: SweepArgs, config: &Config, sensings: &[Sensing]) -> anyhow::Result<i32> {
+    let grid = grid(&args.grid, config, sensings)?;
     if args.jam_map.is_some() && grid.points.iter().all(|g| g.strategy == Strategy::NAIVE) {
         return Err(bad(
             "command line: --jam-map: the grid has no pushing or pulling strategy",

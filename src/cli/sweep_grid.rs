@@ -4,8 +4,8 @@
 use super::io::bad;
 use super::overrides::{flag_names, set};
 use clap::Args;
-use pullsense::batch::{GridPoint, drive_name, parse_drive, parse_list, round_sig};
-use pullsense::config::{Config, Drive};
+use pullsense::batch::{GridPoint, drive_name, parse_drive, parse_list, round_sig, sensing_name};
+use pullsense::config::{Config, Drive, Sensing};
 use pullsense::eval::Strategy;
 
 /// The grid flags (every shard of a sweep and its `--from-runs` report take the same).
@@ -39,7 +39,8 @@ pub struct GridArgs {
     strategy: Vec<Strategy>,
 }
 
-/// The grid points in order (strategy, drive, friction setting, lean, `tau0`, outermost first)
+/// The grid points in order (strategy, sensor profile, drive, friction setting, lean, `tau0`,
+/// outermost first)
 /// and each one's configuration.
 pub struct Grid {
     /// The points.
@@ -124,8 +125,9 @@ fn drives(args: &GridArgs) -> anyhow::Result<Vec<Option<Drive>>> {
         .collect()
 }
 
-/// The grid of `args` over `config`.
-pub fn grid(args: &GridArgs, config: &Config) -> anyhow::Result<Grid> {
+/// The grid of `args` over `config`, with the sensor profiles `sensings` (empty: the config's
+/// own sensor fields).
+pub fn grid(args: &GridArgs, config: &Config, sensings: &[Sensing]) -> anyhow::Result<Grid> {
     let friction = friction(args, config)?;
     let tau0 = list("--tau0", &args.tau0)?;
     let leans = leans(args)?;
@@ -136,38 +138,57 @@ pub fn grid(args: &GridArgs, config: &Config) -> anyhow::Result<Grid> {
         points: Vec::new(),
         configs: Vec::new(),
     };
+    let mut profiles: Vec<Option<Sensing>> = Vec::new();
+    for &s in sensings {
+        if !profiles.contains(&Some(s)) {
+            profiles.push(Some(s));
+        }
+    }
+    if profiles.is_empty() {
+        profiles.push(None);
+    }
     for &strategy in &strategies {
-        for &drive in &drives {
-            for &(s, k) in &friction {
-                for &lean in &leans {
-                    for &t in &tau0 {
-                        let mut c = config.clone();
-                        set(&mut c, Some(s), Some(k), Some(t));
-                        if let Some(d) = drive {
-                            c.rig.drive = d;
-                        }
-                        if let Some(l) = lean {
-                            c.planner.lean_rad = l.to_radians();
-                        }
-                        let point = GridPoint {
-                            strategy,
-                            drive: c.rig.drive,
-                            mu_s: s,
-                            mu_k: k,
-                            lean_deg: lean
-                                .unwrap_or_else(|| round_sig(c.planner.lean_rad.to_degrees())),
-                            tau0: t,
-                        };
-                        c.validate().map_err(|e| {
+        for &sensing in &profiles {
+            for &drive in &drives {
+                for &(s, k) in &friction {
+                    for &lean in &leans {
+                        for &t in &tau0 {
+                            let mut c = config.clone();
+                            if let Some(p) = sensing {
+                                p.apply(&mut c.rig);
+                            }
+                            set(&mut c, Some(s), Some(k), Some(t));
+                            if let Some(d) = drive {
+                                c.rig.drive = d;
+                            }
+                            if let Some(l) = lean {
+                                c.planner.lean_rad = l.to_radians();
+                            }
+                            let point = GridPoint {
+                                strategy,
+                                sensing: Sensing::identify(&c.rig),
+                                drive: c.rig.drive,
+                                mu_s: s,
+                                mu_k: k,
+                                lean_deg: lean
+                                    .unwrap_or_else(|| round_sig(c.planner.lean_rad.to_degrees())),
+                                tau0: t,
+                            };
+                            c.validate().map_err(|e| {
                             bad(format!(
-                                "command line: grid point {strategy} drive {} mu_s {s} mu_k {k} lean {}° tau0 {t}: {}",
+                                "command line: grid point {strategy}{} drive {} mu_s {s} mu_k {k} lean {}° tau0 {t}: {}",
+                                match sensing_name(point.sensing).as_str() {
+                                    "ideal" => String::new(),
+                                    name => format!(" sensing {name}"),
+                                },
                                 drive_name(point.drive),
                                 point.lean_deg,
                                 flag_names(&e)
                             ))
                         })?;
-                        grid.points.push(point);
-                        grid.configs.push(c);
+                            grid.points.push(point);
+                            grid.configs.push(c);
+                        }
                     }
                 }
             }

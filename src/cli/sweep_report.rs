@@ -48,7 +48,11 @@ pub fn report(rows: &[SweepRow], out: &Path, pictures: &Pictures) -> anyhow::Res
         "j-rel",
         "sim s"
     );
-    for r in rows {
+    let several = rows.iter().any(|r| r.sensing != rows[0].sensing);
+    for (i, r) in rows.iter().enumerate() {
+        if several && (i == 0 || rows[i - 1].sensing != r.sensing) {
+            println!("sensing {}:", r.sensing);
+        }
         println!(
             "{:>8} {:>9} {:>6} {:>6} {:>5} {:>7} {:>6} {:>5.1}% ({:>3.0}–{:>3.0}%) {:>8.3} {:>8.3} {:>9.2} {:>7.2} {:>6} {:>7.2} {:>7} {:>9.1}",
             r.strategy,

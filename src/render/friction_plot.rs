@@ -10,6 +10,7 @@ use plotters::prelude::*;
 #[derive(Debug, Clone, PartialEq)]
 struct Line {
     strategy: String,
+    sensing: String,
     drive: String,
     lean_deg: f64,
     tau0: f64,
@@ -19,6 +20,7 @@ impl Line {
     fn of(r: &SweepRow) -> Line {
         Line {
             strategy: r.strategy.clone(),
+            sensing: r.sensing.clone(),
             drive: r.drive.clone(),
             lean_deg: r.lean_deg,
             tau0: r.tau0,
@@ -65,13 +67,17 @@ fn draw(
             .len()
             > 1
     };
-    let (drive, lean, tau0) = (
+    let (sensing, drive, lean, tau0) = (
+        varies(|l| l.sensing.clone()),
         varies(|l| l.drive.clone()),
         varies(|l| l.lean_deg.to_string()),
         varies(|l| l.tau0.to_string()),
     );
     let label = |l: &Line| {
         let mut s = l.strategy.clone();
+        if sensing {
+            s += &format!(" {}", l.sensing);
+        }
         if drive {
             s += &format!(" {}", l.drive);
         }

@@ -83,6 +83,14 @@ pub fn plot_title(
         "°",
     );
     axis("drive", rows.iter().map(|r| r.drive.clone()).collect(), "");
+    // The noise-free sensing is the default and goes unsaid.
+    if rows.iter().any(|r| r.sensing != "ideal") {
+        axis(
+            "sensing",
+            rows.iter().map(|r| r.sensing.clone()).collect(),
+            "",
+        );
+    }
     let runs: u64 = rows.iter().map(|r| r.runs).max().unwrap_or(0);
     let mut lines = vec![
         head.to_string(),
@@ -144,6 +152,7 @@ fn draw(root: &Area<'_>, rows: &[SweepRow], title: &str) -> Result<(), Box<dyn s
     let settings = lines(rows);
     let leans = distinct(rows.iter().map(|r| r.lean_deg));
     let drives = distinct(rows.iter().map(|r| r.drive.clone()));
+    let sensings = distinct(rows.iter().map(|r| r.sensing.clone()));
     let (t_lo, t_hi) = rows
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), r| {
@@ -172,7 +181,7 @@ fn draw(root: &Area<'_>, rows: &[SweepRow], title: &str) -> Result<(), Box<dyn s
         .enumerate()
         .map(|(i, key)| SuccessLine {
             colour: PALETTE[i % PALETTE.len()],
-            label: label(key, drives.len() > 1, leans.len() > 1),
+            label: label(key, drives.len() > 1, leans.len() > 1, sensings.len() > 1),
             points: series(key)
                 .iter()
                 .map(|r| (r.tau0, r.success_rate, r.success_lo, r.success_hi))
@@ -309,8 +318,11 @@ fn distinct<T: PartialEq>(values: impl Iterator<Item = T>) -> Vec<T> {
 }
 
 /// A line's legend: the drive and the lean only when the sweep has more than one of them.
-fn label((s, lean): &(Setting, f64), drive: bool, lean_too: bool) -> String {
+fn label((s, lean): &(Setting, f64), drive: bool, lean_too: bool, sensing: bool) -> String {
     let mut out = format!("{} mu_s {} mu_k {}", s.strategy, s.mu_s, s.mu_k);
+    if sensing {
+        out += &format!(" {}", s.sensing);
+    }
     if drive {
         out += &format!(" {}", s.drive);
     }

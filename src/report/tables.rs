@@ -179,7 +179,8 @@ fn sweep(
             .len()
             > 1
     };
-    let (drive, lean, tau0, mu) = (
+    let (sensing, drive, lean, tau0, mu) = (
+        varies(&|r| r.sensing.clone()),
         varies(&|r| r.drive.clone()),
         varies(&|r| r.lean_deg.to_string()),
         varies(&|r| r.tau0.to_string()),
@@ -188,6 +189,7 @@ fn sweep(
     let mut head = vec!["strategy"];
     let mut rule = vec!["---"];
     for (on, name) in [
+        (sensing, "sensing"),
         (drive, "drive"),
         (mu, "mu_s / mu_k"),
         (lean, "lean"),
@@ -222,6 +224,9 @@ fn sweep(
     let mut md = format!("| {} |\n|{}|\n", head.join(" | "), rule.join("|"));
     for (i, r) in rows.iter().enumerate() {
         let mut cells = vec![r.strategy.clone()];
+        if sensing {
+            cells.push(r.sensing.clone());
+        }
         if drive {
             cells.push(r.drive.clone());
         }
