@@ -142,6 +142,46 @@ fn merged_header(
     Ok(first.clone().map(|mut h| {
         h.shard = Shard::WHOLE;
         h.merged_shards = Some(files as u64);
+        h.command = without_shard(&h.command);
         h
     }))
+}
+
+/// A shard's command line without its `--shard K/N` (or `--shard=K/N`): the command of the whole
+/// batch the merge is.
+fn without_shard(command: &[String]) -> Vec<String> {
+    let mut out = Vec::with_capacity(command.len());
+    let mut skip = false;
+    for arg in command {
+        if std::mem::take(&mut skip) {
+            continue;
+        }
+        if arg == "--shard" {
+            skip = true;
+        } else if !arg.starts_with("--shard=") {
+            out.push(arg.clone());
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::without_shard;
+
+    #[test]
+    fn the_merged_command_is_the_shards_without_their_shard_flag() {
+        let args = |s: &str| s.split(' ').map(String::from).collect::<Vec<_>>();
+        for shard in [
+            "pullsense batch --worlds random:8 --shard 2/4 --runs s2.jsonl",
+            "pullsense batch --worlds random:8 --shard=2/4 --runs s2.jsonl",
+        ] {
+            assert_eq!(
+                without_shard(&args(shard)),
+                args("pullsense batch --worlds random:8 --runs s2.jsonl")
+            );
+        }
+        let whole = args("pullsense batch --worlds random:8 -o all.jsonl");
+        assert_eq!(without_shard(&whole), whole);
+    }
 }
