@@ -22,6 +22,8 @@ mod sweep_cmd;
 mod sweep_grid;
 mod sweep_report;
 mod tune_cmd;
+mod tune_param;
+mod tune_report;
 mod world_cmd;
 mod world_spec;
 

@@ -1,5 +1,6 @@
 //! `pullsense tune`: race candidate values of one parameter per friction setting over blocks
-//! of worlds, dropping the ones significantly worse than the best on the same worlds.
+//! of worlds, dropping the ones significantly worse than the best on the same worlds (the
+//! parameters are `tune_param`; the tables and pictures `tune_report`).
 
 use super::batch_cmd::{Execution, execute, report_failures};
 use super::io::{bad, write_text};
@@ -7,62 +8,17 @@ use super::overrides::{PlanArgs, ResumeArgs, flag_names};
 use super::results_file::Existing;
 use super::shard_flag::ShardFlag;
 use super::sweep_grid::friction_pairs;
+use super::tune_param::{TuneParam, three_digits};
+use super::tune_report::{Pictures, RaceOutcome, print_race, run_at};
 use super::world_spec;
-use clap::{Args, ValueEnum};
+use clap::Args;
 use pullsense::batch::{
-    BatchJob, BatchRecord, Outcome, Race, RaceRules, ResultsKind, Standing, parse_list, round_sig,
+    BatchJob, BatchRecord, Outcome, Race, RaceRules, ResultsKind, parse_list, round_sig,
 };
 use pullsense::config::Config;
 use pullsense::eval::RunSettings;
-use serde::Serialize;
 use std::path::PathBuf;
 use std::sync::Arc;
-
-/// The parameters a race can tune.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum TuneParam {
-    /// The reference torque of the tracing law, N·m (`rig.tau0_nm`).
-    Tau0,
-    /// The tracing lean, degrees (`planner.lean_rad`).
-    Lean,
-    /// The tracing speed, m/s (`rig.trace_speed_mps`).
-    TraceSpeed,
-    /// The insertion speed, m/s (`rig.insert_speed_mps`).
-    InsertSpeed,
-    /// The free-move speed, m/s (`rig.free_speed_mps`).
-    FreeSpeed,
-}
-
-impl TuneParam {
-    fn name(self) -> &'static str {
-        match self {
-            TuneParam::Tau0 => "tau0",
-            TuneParam::Lean => "lean",
-            TuneParam::TraceSpeed => "trace-speed",
-            TuneParam::InsertSpeed => "insert-speed",
-            TuneParam::FreeSpeed => "free-speed",
-        }
-    }
-
-    fn unit(self) -> &'static str {
-        match self {
-            TuneParam::Tau0 => "N·m",
-            TuneParam::Lean => "°",
-            _ => "m/s",
-        }
-    }
-
-    fn set(self, config: &mut Config, v: f64) {
-        match self {
-            TuneParam::Tau0 => config.rig.tau0_nm = v,
-            TuneParam::Lean => config.planner.lean_rad = v.to_radians(),
-            TuneParam::TraceSpeed => config.rig.trace_speed_mps = v,
-            TuneParam::InsertSpeed => config.rig.insert_speed_mps = v,
-            TuneParam::FreeSpeed => config.rig.free_speed_mps = v,
-        }
-    }
-}
 
 #[derive(Debug, Args)]
 #[command(after_help = "Examples:
@@ -140,27 +96,6 @@ pub struct TuneArgs {
     /// race's outcome without flying a run.
     #[command(flatten)]
     shard: ShardFlag,
-}
-
-/// One friction setting's race, as written to the JSON outcome.
-#[derive(Debug, Serialize)]
-struct RaceOutcome {
-    mu_s: f64,
-    mu_k: f64,
-    /// Worlds the survivors ran.
-    worlds: usize,
-    /// Runs this race flew.
-    runs: u64,
-    /// The best candidate's value.
-    best: f64,
-    /// The survivors' values: the candidates the race could not tell from the best.
-    band: Vec<f64>,
-    /// Why the race ended: one left, worlds exhausted, or budget spent.
-    ended: &'static str,
-    advice: String,
-    standings: Vec<Standing>,
-    /// `(worlds, candidates alive)` after each round.
-    rounds: Vec<(usize, usize)>,
 }
 
 pub fn run(args: TuneArgs, config: &Config) -> anyhow::Result<i32> {
@@ -443,171 +378,19 @@ pub fn run(args: TuneArgs, config: &Config) -> anyhow::Result<i32> {
     });
     write_text(&args.out, &(serde_json::to_string_pretty(&summary)? + "\n"))?;
     println!("  wrote {}", args.out.display());
-    if let Some(path) = &args.race_plot {
-        let panels: Vec<pullsense::render::RacePanel> = outcomes
-            .iter()
-            .map(|o| pullsense::render::RacePanel {
-                title: format!("mu_s {} / mu_k {}", o.mu_s, o.mu_k),
-                standings: o.standings.clone(),
-            })
-            .collect();
-        let title = plot_title(
-            &args,
-            config,
-            &format!(
-                "dropped: significantly worse than the best on the same worlds (Holm, alpha {})",
-                args.alpha
-            ),
-        );
-        let svg = pullsense::render::render_race(&panels, args.param.unit(), &title)
-            .map_err(|e| anyhow::anyhow!(e))?;
-        write_text(path, &svg)?;
-        println!("  wrote {}", path.display());
-    }
-    if let Some(path) = &args.tradeoff_plot {
-        let panels: Vec<pullsense::render::TradeoffPanel> = mine
-            .iter()
-            .zip(&outcomes)
-            .map(|(&f, o)| pullsense::render::TradeoffPanel {
-                title: format!("mu_s {} / mu_k {}", o.mu_s, o.mu_k),
-                points: o
-                    .standings
-                    .iter()
-                    .enumerate()
-                    .map(|(cand, st)| {
-                        let runs: Vec<_> = (0..st.runs)
-                            .filter_map(|w| run_at(&records, (f * c + cand) * n + w))
-                            .collect();
-                        tradeoff_point(st.value, &runs, &config.success)
-                    })
-                    .collect(),
-            })
-            .collect();
-        let title = plot_title(
-            &args,
-            config,
-            "every figure with its 95% interval, each candidate over the worlds it ran",
-        );
-        let axis = format!("{} ({})", args.param.name(), args.param.unit());
-        let svg = pullsense::render::render_tradeoff(&panels, &axis, &title)
-            .map_err(|e| anyhow::anyhow!(e))?;
-        write_text(path, &svg)?;
-        println!("  wrote {}", path.display());
-    }
-    Ok(if report_failures(&records) { 1 } else { 0 })
-}
-
-/// The run of index `i` among `records` (in index order), if it was flown.
-fn run_at(records: &[BatchRecord], i: usize) -> Option<&pullsense::eval::RunRecord> {
-    records
-        .binary_search_by_key(&(i as u64), |r| r.index)
-        .ok()
-        .map(|k| &records[k].run)
-}
-
-/// A tune picture's title: the command's gist, then the success criteria and `what` it shows.
-fn plot_title(args: &TuneArgs, config: &Config, what: &str) -> String {
-    format!(
-        "pullsense tune --param {}{} · {} · {} backend\nsuccess: {}; {what}",
-        args.param.name(),
-        if args.grid { " --grid" } else { "" },
-        args.worlds.join(" "),
-        args.plan.backend.name(),
-        config.success.describe(),
-    )
-}
-
-/// A candidate's figures over `runs` for the trade-off picture.
-fn tradeoff_point(
-    value: f64,
-    runs: &[&pullsense::eval::RunRecord],
-    success: &pullsense::config::SuccessCriteria,
-) -> pullsense::render::TradeoffPoint {
-    use pullsense::render::Estimate;
-    let n = runs.len() as u64;
-    let won = runs.iter().filter(|r| r.succeeded(success)).count() as u64;
-    let (lo, hi) = pullsense::batch::wilson_interval(won, n);
-    let of = |f: &dyn Fn(&pullsense::eval::RunRecord) -> f64| {
-        Estimate::mean_of(&runs.iter().map(|r| f(r)).collect::<Vec<_>>())
+    let pictures = Pictures {
+        race: args.race_plot.as_deref(),
+        tradeoff: args.tradeoff_plot.as_deref(),
+        head: format!(
+            "pullsense tune --param {}{} · {} · {} backend",
+            args.param.name(),
+            if args.grid { " --grid" } else { "" },
+            args.worlds.join(" "),
+            args.plan.backend.name(),
+        ),
+        alpha: args.alpha,
+        param: args.param,
     };
-    pullsense::render::TradeoffPoint {
-        value,
-        runs: runs.len(),
-        success: Estimate {
-            value: if n > 0 { won as f64 / n as f64 } else { 0.0 },
-            lo,
-            hi,
-        },
-        robot_time_s: of(&|r| r.sim_time_s),
-        shape_error_mm: of(&|r| r.metrics.shape_error_max_m * 1e3),
-        areas: of(&|r| r.areas_registered as f64),
-    }
-}
-
-/// The table of one race.
-fn print_race(param: TuneParam, o: &RaceOutcome) {
-    println!(
-        "race mu_s {} mu_k {}: {} ({} worlds, {} runs); best {} {} {}",
-        o.mu_s,
-        o.mu_k,
-        o.ended,
-        o.worlds,
-        o.runs,
-        param.name(),
-        o.best,
-        param.unit()
-    );
-    println!(
-        "  {:>10} {:>6} {:>22} {:>10}  status",
-        param.name(),
-        "worlds",
-        "success (95% Wilson)",
-        "sim s/run"
-    );
-    for s in &o.standings {
-        let status = match s.dropped {
-            None => "in the band".to_string(),
-            Some(d) => format!(
-                "dropped on {} after {} worlds (Holm p {:.2e} against {})",
-                d.on.name(),
-                d.after_worlds,
-                d.p_holm,
-                o.standings[d.best].value
-            ),
-        };
-        println!(
-            "  {:>10} {:>6} {:>8} ({:>3.0}–{:>3.0}%) {:>10.1}  {status}",
-            s.value,
-            s.runs,
-            format!("{}/{}", s.successes, s.runs),
-            100.0 * s.success_ci.0,
-            100.0 * s.success_ci.1,
-            s.sim_time_mean_s
-        );
-    }
-    println!("  advice: {}", o.advice);
-}
-
-/// `v` to 3 significant digits (the values of a `START:STOP:N` list, so that 0.05:0.8:8 reads
-/// 0.05, 0.157, 0.264, … rather than 0.1571428571).
-fn three_digits(v: f64) -> f64 {
-    if v == 0.0 || !v.is_finite() {
-        return v;
-    }
-    let scale = 10f64.powi(2 - v.abs().log10().floor() as i32);
-    (v * scale).round() / scale
-}
-
-#[cfg(test)]
-mod tests {
-    use super::three_digits;
-
-    #[test]
-    fn stepped_candidates_read_to_three_digits() {
-        assert_eq!(three_digits(0.157_142_857_142_857), 0.157);
-        assert_eq!(three_digits(0.05), 0.05);
-        assert_eq!(three_digits(0.8), 0.8);
-        assert_eq!(three_digits(47.85714), 47.9);
-        assert_eq!(three_digits(0.0), 0.0);
-    }
+    pictures.draw(&outcomes, &mine, &records, (c, n), &config.success)?;
+    Ok(if report_failures(&records) { 1 } else { 0 })
 }
