@@ -147,3 +147,28 @@ fn under_phantom_contacts_the_planner_records_no_point_off_the_surface() {
     }
     assert!(phantoms > 20, "the planner met phantoms: {phantoms}");
 }
+
+#[test]
+fn a_free_move_goes_on_past_phantoms_and_still_stops_on_a_real_touch() {
+    use pullsense::probe::MotionEnd;
+    // Taxels read with noise at 2.5 sigma under the threshold and a 2-sample debounce: phantoms
+    // reach the driver in free air.
+    let cfg = RigConfig {
+        taxel_spacing_m: 0.005,
+        force_noise_n: 0.02,
+        confirm_samples: 2,
+        ..RigConfig::default()
+    };
+    assert!(cfg.reads_phantoms());
+    let mut rig = held_in_the_air(&cfg);
+    let l = rig.arm().probe_m;
+    let before = rig.instruments().phantom_contacts;
+    // Across the air above the lid: the move arrives, though phantoms were read on the way.
+    let across = rig.move_free(0.0, v2(0.06, l + 0.02), -FRAC_PI_2);
+    assert_eq!(across.end, MotionEnd::Limit, "{across:?}");
+    assert!(rig.instruments().phantom_contacts > before);
+    // Down into the groove, past its surface: the touch holds, and the move ends on it.
+    let down = rig.move_free(0.0, v2(0.0, l - 0.2), -FRAC_PI_2);
+    assert_eq!(down.end, MotionEnd::Contact, "{down:?}");
+    assert!(rig.sensors().in_contact());
+}

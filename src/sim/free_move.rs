@@ -3,6 +3,7 @@
 
 use super::Rig;
 use super::controller::{Command, EndGoal};
+use super::primitives::{CONFIRM_HOLD_S, MAX_PHANTOM_TOUCHES};
 use crate::geometry::{Vec2, wrap_pi};
 use crate::probe::{MotionEnd, MotionOutcome, WAYPOINT_M, WAYPOINT_RAD};
 
@@ -66,6 +67,7 @@ impl Rig {
         // A move that starts touching may move off the contact: it counts only once the probe
         // has been free, or if it still touches after LEAVE_M of travel.
         let mut leaving = Rig::sensors(self).in_contact();
+        let mut phantoms = 0;
         for i in 1..=n {
             let f = i as f64 / n as f64;
             let vel = if i < n {
@@ -73,17 +75,22 @@ impl Rig {
             } else {
                 Vec2::zeros()
             };
+            let target = p1 + (joint - p1) * f;
+            let end_goal = EndGoal::Angle(a1 + da * f);
             self.step(Command {
-                target: p1 + (joint - p1) * f,
+                target,
                 target_vel: vel,
-                end: EndGoal::Angle(a1 + da * f),
+                end: end_goal,
             });
             let s = Rig::sensors(self);
             if !s.in_contact() {
                 leaving = false;
             } else if !leaving || (s.joint_pos - p1).norm() > LEAVE_M {
-                end = MotionEnd::Contact;
-                break;
+                if self.confirmed(target, end_goal, &mut phantoms) {
+                    end = MotionEnd::Contact;
+                    break;
+                }
+                leaving = false;
             }
         }
         if end == MotionEnd::Limit {
@@ -95,11 +102,13 @@ impl Rig {
             let mut settled = false;
             for _ in 0..self.steps_for(1.0) {
                 self.step(cmd);
-                let s = Rig::sensors(self);
-                if s.in_contact() {
+                if Rig::sensors(self).in_contact()
+                    && self.confirmed(joint, EndGoal::Angle(angle_rad), &mut phantoms)
+                {
                     end = MotionEnd::Contact;
                     break;
                 }
+                let s = Rig::sensors(self);
                 let (off, turn) = (
                     (s.joint_pos - joint).norm(),
                     wrap_pi(s.probe_angle() - angle_rad).abs(),
@@ -119,5 +128,28 @@ impl Rig {
         }
         let travelled = (Rig::sensors(self).joint_pos - p1).norm();
         self.outcome(end, travelled)
+    }
+
+    /// Whether a touch a free move felt is one: on a skin that cannot read a contact where
+    /// there is none, always; on one that can, when it is still there after the move has held
+    /// its set point (`target`, `end`) still for a moment (after `MAX_PHANTOM_TOUCHES` that were
+    /// not, the next counts as it is). `phantoms` counts the touches not confirmed.
+    fn confirmed(&mut self, target: Vec2, end: EndGoal, phantoms: &mut u32) -> bool {
+        if !self.config().reads_phantoms() || *phantoms == MAX_PHANTOM_TOUCHES {
+            return true;
+        }
+        let hold = Command {
+            target,
+            target_vel: Vec2::zeros(),
+            end,
+        };
+        for _ in 0..self.steps_for(CONFIRM_HOLD_S) {
+            self.step(hold);
+        }
+        if Rig::sensors(self).in_contact() {
+            return true;
+        }
+        *phantoms += 1;
+        false
     }
 }

@@ -44,10 +44,10 @@ const RESTORE_MIN_STEPS: u64 = 10;
 const HELD_AFTER_S: f64 = 0.05;
 /// Touches that did not hold an insertion or a swing goes past (see [`Rig::insert`]) before
 /// it ends on the next one.
-const MAX_PHANTOM_TOUCHES: u32 = 10;
-/// How long a swing holds its angle on a touch, on a skin that can read phantoms, before it
-/// counts the touch as one, seconds.
-const CONFIRM_HOLD_S: f64 = 0.02;
+pub(super) const MAX_PHANTOM_TOUCHES: u32 = 10;
+/// How long a swing or a free move holds still on a touch, on a skin that can read phantoms,
+/// before it counts the touch as one, seconds.
+pub(super) const CONFIRM_HOLD_S: f64 = 0.02;
 /// Steps in a row the touch must hold to end the preload.
 const PRELOAD_STEADY_STEPS: usize = 10;
 

@@ -404,6 +404,21 @@ pub(super) const RULES: &[Rule] = &[
         switch: Switch::Rig,
     },
     Rule {
+        name: "confirm-touch",
+        title: "A touch is confirmed on a skin that reads phantoms",
+        group: Group::Rig,
+        what: "on a taxelled skin with noise (`RigConfig::reads_phantoms`), an insertion \
+         confirms a touch by its preload, and a swing and a free move by holding still for \
+         20 ms: a touch gone by then was not one, and the motion goes on (after 10 such, the \
+         next touch ends it).",
+        why: "noise on every taxel reads contacts where there is none; a motion that ended on \
+         each would stop in free air, and an approach that never arrives leaves its area \
+         undecided (`approach-unreachable`). A real driver re-reads before it acts.",
+        location: "`sim/primitives.rs` `Rig::insert`, `Rig::turn`; `sim/free_move.rs` \
+         `Rig::confirmed`.",
+        switch: Switch::Rig,
+    },
+    Rule {
         name: "no-contact-across-a-gap",
         title: "No tactile contact across a gap",
         group: Group::Rig,
