@@ -4,6 +4,7 @@
 //! files read as flat tables. Errors are `pullsense.PullsenseError` with the command line's
 //! one-line message.
 
+mod action;
 mod env;
 mod probe;
 
