@@ -3,7 +3,6 @@
 
 use super::Rig;
 use super::controller::{Command, EndGoal};
-use super::primitives::{CONFIRM_HOLD_S, MAX_PHANTOM_TOUCHES};
 use crate::geometry::{Vec2, wrap_pi};
 use crate::probe::{MotionEnd, MotionOutcome, WAYPOINT_M, WAYPOINT_RAD};
 
@@ -128,28 +127,5 @@ impl Rig {
         }
         let travelled = (Rig::sensors(self).joint_pos - p1).norm();
         self.outcome(end, travelled)
-    }
-
-    /// Whether a touch a free move felt is one: on a skin that cannot read a contact where
-    /// there is none, always; on one that can, when it is still there after the move has held
-    /// its set point (`target`, `end`) still for a moment (after `MAX_PHANTOM_TOUCHES` that were
-    /// not, the next counts as it is). `phantoms` counts the touches not confirmed.
-    fn confirmed(&mut self, target: Vec2, end: EndGoal, phantoms: &mut u32) -> bool {
-        if !self.config().reads_phantoms() || *phantoms == MAX_PHANTOM_TOUCHES {
-            return true;
-        }
-        let hold = Command {
-            target,
-            target_vel: Vec2::zeros(),
-            end,
-        };
-        for _ in 0..self.steps_for(CONFIRM_HOLD_S) {
-            self.step(hold);
-        }
-        if Rig::sensors(self).in_contact() {
-            return true;
-        }
-        *phantoms += 1;
-        false
     }
 }

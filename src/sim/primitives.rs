@@ -44,10 +44,10 @@ const RESTORE_MIN_STEPS: u64 = 10;
 const HELD_AFTER_S: f64 = 0.05;
 /// Touches that did not hold an insertion or a swing goes past (see [`Rig::insert`]) before
 /// it ends on the next one.
-pub(super) const MAX_PHANTOM_TOUCHES: u32 = 10;
+const MAX_PHANTOM_TOUCHES: u32 = 10;
 /// How long a swing or a free move holds still on a touch, on a skin that can read phantoms,
 /// before it counts the touch as one, seconds.
-pub(super) const CONFIRM_HOLD_S: f64 = 0.02;
+const CONFIRM_HOLD_S: f64 = 0.02;
 /// Steps in a row the touch must hold to end the preload.
 const PRELOAD_STEADY_STEPS: usize = 10;
 
@@ -120,6 +120,30 @@ impl Rig {
             |s: &Sensors, _: f64| s.in_contact().then_some(MotionEnd::Contact),
         );
         (end, here + t)
+    }
+
+    /// Whether a touch a swing or a free move felt is one: on a skin that cannot read a contact
+    /// where there is none, always; on one that can, when it is still there after the motion has
+    /// held its set point (`target`, `end`) still for [`CONFIRM_HOLD_S`] (after
+    /// [`MAX_PHANTOM_TOUCHES`] that were not, the next counts as it is). `phantoms` counts the
+    /// touches not confirmed.
+    pub(super) fn confirmed(&mut self, target: Vec2, end: EndGoal, phantoms: &mut u32) -> bool {
+        if !self.config().reads_phantoms() || *phantoms == MAX_PHANTOM_TOUCHES {
+            return true;
+        }
+        let hold = Command {
+            target,
+            target_vel: Vec2::zeros(),
+            end,
+        };
+        for _ in 0..self.steps_for(CONFIRM_HOLD_S) {
+            self.step(hold);
+        }
+        if self.sensors().in_contact() {
+            return true;
+        }
+        *phantoms += 1;
+        false
     }
 
     fn dt(&self) -> f64 {
@@ -319,19 +343,10 @@ impl Rig {
             let turned = wrap_pi(s.probe_angle() - a0) * sign;
             // Contacts within the first few milliradians are the one the turn started from.
             if stop_on_contact && turned.abs() > RELEASE_ANGLE_RAD && s.in_contact() {
-                if !self.config().reads_phantoms() || phantoms == MAX_PHANTOM_TOUCHES {
+                if self.confirmed(cmd.target, cmd.end, &mut phantoms) {
+                    let turned = wrap_pi(self.sensors().probe_angle() - a0) * sign;
                     return (MotionEnd::Contact, turned.abs());
                 }
-                // On a skin that can read phantoms, a touch is one that is still there after
-                // the turn has held its angle for a moment.
-                for _ in 0..self.steps_for(CONFIRM_HOLD_S) {
-                    self.step(cmd);
-                }
-                let turned = wrap_pi(self.sensors().probe_angle() - a0) * sign;
-                if self.sensors().in_contact() {
-                    return (MotionEnd::Contact, turned.abs());
-                }
-                phantoms += 1;
                 continue;
             }
             if a - turned > BLOCK_ANGLE_RAD {
