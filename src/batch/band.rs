@@ -1,7 +1,7 @@
 //! The recommended band of one setting (strategy, friction, drive): the `(tau0, lean)` points
 //! whose success is within 2 points of the best, and the fastest of them.
 
-use super::sweep::{Setting, SweepRow, settings};
+use super::sweep::{Setting, SweepRow, sensing_words, settings};
 use serde::Serialize;
 use std::fmt;
 
@@ -73,11 +73,9 @@ impl fmt::Display for Band {
             f,
             "{}{} mu_s {} mu_k {} drive {}: best {:.1}%; (tau0 N·m, lean °) in {{{}}}; fastest tau0 {} N·m lean {}° ({:.1} s sim per run)",
             s.strategy,
-            if s.sensing == "ideal" {
-                String::new()
-            } else {
-                format!(" sensing {}", s.sensing)
-            },
+            sensing_words(&s.sensing)
+                .map(|w| format!(" {w}"))
+                .unwrap_or_default(),
             s.mu_s,
             s.mu_k,
             s.drive,

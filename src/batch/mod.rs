@@ -53,7 +53,7 @@ pub use stats::{percentile, round_sig, wilson_interval};
 pub use stick_slip::{StickSlipLine, stick_slip_lines};
 pub use summary::{Summary, jam_phi_mean_deg, reasons, reasons_line};
 pub use sweep::{
-    GridPoint, Setting, SweepRow, drive_name, parse_drive, parse_list, sensing_name, settings,
-    sweep_rows,
+    GridPoint, Setting, SweepRow, drive_name, parse_drive, parse_list, sensing_name, sensing_words,
+    settings, sweep_rows,
 };
 pub use tag::BatchTag;

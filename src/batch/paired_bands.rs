@@ -4,7 +4,7 @@
 
 use super::BatchRecord;
 use super::race::{Outcome, Race, RaceRules};
-use super::sweep::{GridPoint, drive_name, sensing_name};
+use super::sweep::{GridPoint, drive_name, sensing_name, sensing_words};
 use crate::config::SuccessCriteria;
 
 /// One setting's verdict.
@@ -96,10 +96,9 @@ pub fn paired_bands(
 
 /// `sensing skin-arm, ` for a sensor profile other than the noise-free one, else nothing.
 fn sensed(s: Option<crate::config::Sensing>) -> String {
-    match sensing_name(s).as_str() {
-        "ideal" => String::new(),
-        name => format!("sensing {name}, "),
-    }
+    sensing_words(&sensing_name(s))
+        .map(|w| format!("{w}, "))
+        .unwrap_or_default()
 }
 
 #[cfg(test)]

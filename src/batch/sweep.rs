@@ -54,6 +54,12 @@ pub fn sensing_name(sensing: Option<Sensing>) -> String {
     sensing.map_or_else(|| "custom".to_string(), |s| s.to_string())
 }
 
+/// A sensor profile named beside a setting in reports: `sensing NAME`, or nothing for the
+/// noise-free default.
+pub fn sensing_words(name: &str) -> Option<String> {
+    (name != "ideal").then(|| format!("sensing {name}"))
+}
+
 fn ideal() -> String {
     "ideal".to_string()
 }

@@ -4,7 +4,9 @@
 use super::io::bad;
 use super::overrides::{flag_names, set};
 use clap::Args;
-use pullsense::batch::{GridPoint, drive_name, parse_drive, parse_list, round_sig, sensing_name};
+use pullsense::batch::{
+    GridPoint, drive_name, parse_drive, parse_list, round_sig, sensing_name, sensing_words,
+};
 use pullsense::config::{Config, Drive, Sensing};
 use pullsense::eval::Strategy;
 
@@ -177,10 +179,9 @@ pub fn grid(args: &GridArgs, config: &Config, sensings: &[Sensing]) -> anyhow::R
                             c.validate().map_err(|e| {
                             bad(format!(
                                 "command line: grid point {strategy}{} drive {} mu_s {s} mu_k {k} lean {}° tau0 {t}: {}",
-                                match sensing_name(point.sensing).as_str() {
-                                    "ideal" => String::new(),
-                                    name => format!(" sensing {name}"),
-                                },
+                                sensing_words(&sensing_name(point.sensing))
+                                    .map(|w| format!(" {w}"))
+                                    .unwrap_or_default(),
                                 drive_name(point.drive),
                                 point.lean_deg,
                                 flag_names(&e)
