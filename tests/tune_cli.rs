@@ -112,34 +112,74 @@ fn a_race_of_one_candidate_is_refused_in_one_line() {
 }
 
 #[test]
-fn candidates_that_change_nothing_are_never_told_apart() {
+fn candidates_that_change_nothing_are_never_told_apart_and_settle_as_equivalent() {
     // The ideal backend has no torque law: every tau0 gives the same runs, so none may drop.
     let d = dir("same");
-    let out = d.join("same.json");
+    let race = |name: &str, extra: &[&str]| {
+        let out = d.join(name);
+        let mut args = vec![
+            "tune",
+            "--param",
+            "tau0",
+            "--candidates",
+            "0.1,0.3,0.6",
+            "--worlds",
+            "random:40@600000",
+            "--backend",
+            "ideal",
+            "--block",
+            "5",
+            "-o",
+            common::s(&out),
+        ];
+        args.extend_from_slice(extra);
+        common::ok(&common::run(&args));
+        let v: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+        v
+    };
+    // Raced to the end: all three stay, and the advice says nothing could tell them apart.
+    let v = race("none.json", &["--margin", "none"]);
+    let r = &v["races"][0];
+    assert_eq!(r["band"], serde_json::json!([0.1, 0.3, 0.6]));
+    assert_eq!(r["ended"], "worlds exhausted");
+    assert_eq!(v["runs"].as_u64(), Some(120));
+    assert!(
+        r["advice"].as_str().unwrap().contains("could be told"),
+        "{r}"
+    );
+    // With the default margins (10 points, 10%) the race stops once, with no discordant world,
+    // the deficit bound falls below 10 points: at 25 worlds (1.645 · sqrt(2/27/27) = 8.6), 75
+    // runs.
+    let v = race("margins.json", &[]);
+    let r = &v["races"][0];
+    assert_eq!(r["band"], serde_json::json!([0.1, 0.3, 0.6]));
+    assert_eq!(r["ended"], "equivalent");
+    assert_eq!(r["worlds"].as_u64(), Some(25));
+    assert_eq!(v["runs"].as_u64(), Some(75));
+    for e in r["versus"].as_array().unwrap() {
+        assert_eq!(e["only_best"].as_u64(), Some(0), "{e}");
+        assert_eq!(e["only_other"].as_u64(), Some(0), "{e}");
+        assert_eq!(e["within"], true, "{e}");
+    }
+    assert!(
+        r["advice"].as_str().unwrap().contains("within 10 points"),
+        "{r}"
+    );
+    // A margin that is not two fractions is refused.
     let r = common::run(&[
         "tune",
         "--param",
         "tau0",
         "--candidates",
-        "0.1,0.3,0.6",
+        "0.1,0.3",
         "--worlds",
-        "random:30@600000",
-        "--backend",
-        "ideal",
-        "--block",
-        "5",
+        "random:4@600000",
+        "--margin",
+        "1.5,0.1",
         "-o",
-        common::s(&out),
+        common::s(&d.join("bad.json")),
     ]);
-    common::ok(&r);
-    let v: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
-    let race = &v["races"][0];
-    assert_eq!(race["band"], serde_json::json!([0.1, 0.3, 0.6]));
-    assert_eq!(race["ended"], "worlds exhausted");
-    assert!(
-        race["advice"].as_str().unwrap().contains("could be told"),
-        "{race}"
-    );
+    common::refused(&r, &["--margin", "0 < S < 1"]);
 }
 
 #[test]

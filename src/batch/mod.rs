@@ -10,6 +10,7 @@
 mod ablation;
 mod band;
 mod compare;
+mod equivalence;
 mod flat;
 mod jam_map;
 mod job;
@@ -34,6 +35,7 @@ pub use band::{BAND_TOLERANCE, Band, recommend_bands};
 pub use compare::{
     CompareConfig, Comparison, Figure, FigureVerdict, Flip, SuccessVerdict, compare,
 };
+pub use equivalence::{Equivalence, Margins, equivalence, paired_difference_upper};
 pub use flat::{FlatTable, cell_text, flat_table, flatten};
 pub use jam_map::{JAM_MAP_STRATEGIES, JamCell, JamMap, JamPanel, jam_boundary};
 pub use job::{BatchJob, BatchRecord};

@@ -75,6 +75,7 @@ pub fn paired_bands(
             &RaceRules {
                 alpha,
                 min_worlds: n,
+                equivalence: None,
             },
         );
         let g = &points[group[0]];

@@ -7,7 +7,12 @@
 //! **robot time** as the tie-breaker (Wilcoxon signed-rank test on the paired simulated times,
 //! Holm-adjusted likewise) for challengers with no more successes than the best. The best is
 //! the candidate with the most successes, then the least total robot time, then the first.
+//!
+//! A race whose survivors cannot be told apart can also stop early: once every survivor is
+//! shown equivalent to the best within stated margins ([`super::equivalence`]), more worlds
+//! would only confirm the band.
 
+use super::equivalence::{Equivalence, Margins, equivalence};
 use super::paired::mcnemar_exact;
 use super::rank_tests::{holm, wilcoxon_signed_rank};
 use super::stats::wilson_interval;
@@ -29,6 +34,9 @@ pub struct RaceRules {
     pub alpha: f64,
     /// Worlds every candidate runs before the first elimination.
     pub min_worlds: usize,
+    /// Stop once every survivor is equivalent to the best within these margins (each bound at
+    /// `alpha`); `None` races to the last world.
+    pub equivalence: Option<Margins>,
 }
 
 impl Default for RaceRules {
@@ -36,6 +44,7 @@ impl Default for RaceRules {
         RaceRules {
             alpha: 0.05,
             min_worlds: 10,
+            equivalence: Some(Margins::default()),
         }
     }
 }
@@ -161,6 +170,32 @@ impl Race {
         };
         self.rounds.push((n, self.alive().len()));
         out
+    }
+
+    /// Every survivor but the best, measured against the best on the worlds run (empty with
+    /// fewer than two survivors).
+    pub fn equivalences(&self, margins: &Margins, alpha: f64) -> Vec<(usize, Equivalence)> {
+        let Some(best) = self.best() else {
+            return Vec::new();
+        };
+        self.alive()
+            .into_iter()
+            .filter(|&c| c != best)
+            .map(|c| {
+                let e = equivalence(&self.outcomes[best], &self.outcomes[c], margins, alpha);
+                (c, e)
+            })
+            .collect()
+    }
+
+    /// The race can stop: several survive, every one is equivalent to the best under the
+    /// rules' margins, and the worlds run reach the rules' minimum.
+    pub fn settled(&self, rules: &RaceRules) -> bool {
+        let Some(margins) = rules.equivalence else {
+            return false;
+        };
+        let e = self.equivalences(&margins, rules.alpha);
+        self.worlds() >= rules.min_worlds && !e.is_empty() && e.iter().all(|(_, e)| e.within)
     }
 
     /// The best surviving candidate: most successes, then least robot time, then first.
@@ -364,6 +399,7 @@ mod tests {
         let rules = RaceRules {
             alpha: 0.05,
             min_worlds: 10,
+            equivalence: None,
         };
         let fails = |c: usize, w: usize| c == 0 && w.is_multiple_of(2);
         let time = |_: usize, w: usize| 100.0 + w as f64;
@@ -397,6 +433,55 @@ mod tests {
         assert_eq!(race.alive(), vec![1, 2]);
         assert_eq!(race.worlds(), 100);
         assert_eq!(race.rounds().last(), Some(&(100, 2)));
+        // Without margins the race never settles; with them these two are equivalent.
+        assert!(!race.settled(&rules));
+        let margins = RaceRules {
+            equivalence: Some(Margins::default()),
+            ..rules
+        };
+        assert!(race.settled(&margins));
+    }
+
+    #[test]
+    fn a_race_of_ties_settles_once_the_worlds_bound_the_difference() {
+        // Four candidates: 0 and 1 identical, 2 within 3% of them either way, 3 fails one
+        // world in four.
+        let mut race = Race::new(vec![0.1, 0.2, 0.3, 0.4]);
+        let rules = RaceRules::default();
+        let fails = |c: usize, w: usize| c == 3 && w % 4 == 1;
+        let time = |c: usize, w: usize| {
+            let wobble = match (c, w % 2) {
+                (2, 0) => 1.03,
+                (2, _) => 0.97,
+                _ => 1.0,
+            };
+            (80.0 + (w * 29 % 41) as f64) * wobble
+        };
+        let mut settled_at = None;
+        for k in 0..10 {
+            race.add_block(&block(&race, k * 10..(k + 1) * 10, &fails, &time), &rules);
+            if race.settled(&rules) {
+                settled_at = Some(race.worlds());
+                break;
+            }
+        }
+        // 3 dropped on success first; the rest settle at 30 worlds (with no discordant world
+        // the deficit bound is 1.645 · sqrt(2/32/32) = 7.3 points; at 20 it is 10.6).
+        assert_eq!(settled_at, Some(30));
+        assert_eq!(race.alive(), vec![0, 1, 2]);
+        assert_eq!(race.standings()[3].dropped.unwrap().on, Criterion::Success);
+        // The same race with a 15% slower candidate never settles on 100 worlds, nor drops it
+        // before the robot-time test does.
+        let mut race = Race::new(vec![0.1, 0.2]);
+        let time =
+            |c: usize, w: usize| (80.0 + (w * 29 % 41) as f64) * if c == 1 { 1.15 } else { 1.0 };
+        for k in 0..10 {
+            race.add_block(
+                &block(&race, k * 10..(k + 1) * 10, &|_, _| false, &time),
+                &rules,
+            );
+            assert!(!race.settled(&rules));
+        }
     }
 
     #[test]

@@ -83,7 +83,7 @@ fn signed_rank(diffs: &[f64], exact_max: usize) -> f64 {
 
 /// `P(Z > z)` for a standard normal `Z` (Abramowitz and Stegun 7.1.26 on erfc; absolute error
 /// below 1.5e-7).
-fn normal_upper_tail(z: f64) -> f64 {
+pub(crate) fn normal_upper_tail(z: f64) -> f64 {
     let x = z / std::f64::consts::SQRT_2;
     let t = 1.0 / (1.0 + 0.327_591_1 * x.abs());
     let poly = t

@@ -9,11 +9,11 @@ use super::results_file::Existing;
 use super::shard_flag::ShardFlag;
 use super::sweep_grid::friction_pairs;
 use super::tune_param::{TuneParam, three_digits};
-use super::tune_report::{Pictures, RaceOutcome, print_race, run_at};
+use super::tune_report::{Pictures, RaceOutcome, Versus, print_race, run_at};
 use super::world_spec;
 use clap::Args;
 use pullsense::batch::{
-    BatchJob, BatchRecord, Outcome, Race, RaceRules, ResultsKind, parse_list, round_sig,
+    BatchJob, BatchRecord, Margins, Outcome, Race, RaceRules, ResultsKind, parse_list, round_sig,
 };
 use pullsense::config::Config;
 use pullsense::eval::RunSettings;
@@ -57,6 +57,12 @@ pub struct TuneArgs {
     /// Family-wise error rate of each round's eliminations (Holm over the challengers).
     #[arg(long, default_value_t = 0.05)]
     alpha: f64,
+    /// Stop a race once every survivor is shown no worse than the best by more than S of success
+    /// (a fraction: 0.1 = 10 points; Bonett-Price bound on the paired difference) and a factor
+    /// 1 + T of robot time (bootstrap bound on the paired ratio), each one-sided at `--alpha`;
+    /// `none` races to the last world.
+    #[arg(long, value_name = "S,T|none", default_value = "0.1,0.1")]
+    margin: String,
     /// Most runs in all (every race together); a block that would pass it is not started.
     #[arg(long, value_name = "RUNS")]
     budget: Option<u64>,
@@ -125,6 +131,7 @@ pub fn run(args: TuneArgs, config: &Config) -> anyhow::Result<i32> {
             args.alpha
         )));
     }
+    let margins = parse_margins(&args.margin)?;
     let mu_s = args
         .mu_s
         .clone()
@@ -184,6 +191,7 @@ pub fn run(args: TuneArgs, config: &Config) -> anyhow::Result<i32> {
         } else {
             args.min_worlds.unwrap_or(2 * args.block)
         },
+        equivalence: if args.grid { None } else { margins },
     };
     println!(
         "tune: {} over {} candidates × {} friction settings, {} worlds {} (grid: {} runs; {} backend); runs → {}",
@@ -311,6 +319,12 @@ pub fn run(args: TuneArgs, config: &Config) -> anyhow::Result<i32> {
             );
             if race.alive().len() == 1 {
                 ended[f] = Some("one left");
+            } else if race.settled(&rules) {
+                println!(
+                    "  mu_s {s} mu_k {k}: the {} left are equivalent to the best within the margins; stopped",
+                    race.alive().len()
+                );
+                ended[f] = Some("equivalent");
             }
         }
     }
@@ -335,6 +349,28 @@ pub fn run(args: TuneArgs, config: &Config) -> anyhow::Result<i32> {
         .map(|(_, ((race, &(mu_s, mu_k)), ended))| {
             let best = race.best().map_or(f64::NAN, |b| values[b]);
             let standings = race.standings();
+            let versus: Vec<Versus> = race
+                .equivalences(&margins.unwrap_or_default(), rules.alpha)
+                .into_iter()
+                .map(|(cand, e)| Versus {
+                    value: values[cand],
+                    equivalence: e,
+                })
+                .collect();
+            let mut advice = race.advice(
+                args.param.name(),
+                args.param.unit(),
+                &format!("mu_s {mu_s} / mu_k {mu_k}"),
+            );
+            if *ended == Some("equivalent")
+                && let Some(m) = margins
+            {
+                advice.push_str(&format!(
+                    "; every one within {:.0} points of success and {:.0}% of robot time of the best",
+                    100.0 * m.success,
+                    100.0 * m.time
+                ));
+            }
             RaceOutcome {
                 mu_s,
                 mu_k,
@@ -343,12 +379,9 @@ pub fn run(args: TuneArgs, config: &Config) -> anyhow::Result<i32> {
                 best,
                 band: race.alive().iter().map(|&a| values[a]).collect(),
                 ended: ended.unwrap_or("worlds exhausted"),
-                advice: race.advice(
-                    args.param.name(),
-                    args.param.unit(),
-                    &format!("mu_s {mu_s} / mu_k {mu_k}"),
-                ),
+                advice,
                 standings,
+                versus,
                 rounds: race.rounds().to_vec(),
             }
         })
@@ -371,6 +404,10 @@ pub fn run(args: TuneArgs, config: &Config) -> anyhow::Result<i32> {
         "block": block,
         "grid": args.grid,
         "criterion": "success first (exact McNemar against the best, Holm over each round's challengers), then robot time for those with no more successes (Wilcoxon signed-rank on paired simulated times, Holm)",
+        "stop": match margins.filter(|_| !args.grid) {
+            Some(_) => "one left, or every survivor no worse than the best by more than the margins (Bonett-Price upper bound of the paired success deficit; bootstrap upper bound of the paired robot-time ratio; each one-sided at alpha, intersection-union)",
+            None => "one left, or the worlds exhausted",
+        },
         "success": config.success.describe(),
         "runs": total,
         "grid_runs": grid_runs,
@@ -393,4 +430,29 @@ pub fn run(args: TuneArgs, config: &Config) -> anyhow::Result<i32> {
     };
     pictures.draw(&outcomes, &mine, &records, (c, n), &config.success)?;
     Ok(if report_failures(&records) { 1 } else { 0 })
+}
+
+/// `--margin`: `S,T` (success as a fraction in (0, 1), robot time as a fraction above 0) or
+/// `none`.
+fn parse_margins(text: &str) -> anyhow::Result<Option<Margins>> {
+    if text == "none" {
+        return Ok(None);
+    }
+    let rule = "rule: S,T with 0 < S < 1 and T > 0, or none";
+    let v: Vec<f64> = text
+        .split(',')
+        .map(|x| x.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| {
+            bad(format!(
+                "command line: --margin: {text:?} is not two numbers ({rule})"
+            ))
+        })?;
+    match v[..] {
+        [s, t] if s > 0.0 && s < 1.0 && t > 0.0 && t.is_finite() => Ok(Some(Margins {
+            success: s,
+            time: t,
+        })),
+        _ => Err(bad(format!("command line: --margin: {text:?} ({rule})"))),
+    }
 }

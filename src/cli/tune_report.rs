@@ -3,7 +3,7 @@
 
 use super::io::write_text;
 use super::tune_param::TuneParam;
-use pullsense::batch::{BatchRecord, Standing};
+use pullsense::batch::{BatchRecord, Equivalence, Standing};
 use pullsense::config::SuccessCriteria;
 use serde::Serialize;
 use std::path::Path;
@@ -21,12 +21,23 @@ pub struct RaceOutcome {
     pub best: f64,
     /// The survivors' values: the candidates the race could not tell from the best.
     pub band: Vec<f64>,
-    /// Why the race ended: one left, worlds exhausted, or budget spent.
+    /// Why the race ended: one left, equivalent, worlds exhausted, or budget spent.
     pub ended: &'static str,
     pub advice: String,
     pub standings: Vec<Standing>,
+    /// Every survivor but the best against the best: the equivalence bounds.
+    pub versus: Vec<Versus>,
     /// `(worlds, candidates alive)` after each round.
     pub rounds: Vec<(usize, usize)>,
+}
+
+/// A survivor measured against the best.
+#[derive(Debug, Serialize)]
+pub struct Versus {
+    /// The survivor's value.
+    pub value: f64,
+    #[serde(flatten)]
+    pub equivalence: Equivalence,
 }
 
 /// Where a tune's pictures go (each optional) and what their titles say.
@@ -160,7 +171,20 @@ pub fn print_race(param: TuneParam, o: &RaceOutcome) {
     );
     for s in &o.standings {
         let status = match s.dropped {
-            None => "in the band".to_string(),
+            None => match o.versus.iter().find(|v| v.value == s.value) {
+                None => "in the band (best)".to_string(),
+                Some(v) => {
+                    let e = &v.equivalence;
+                    format!(
+                        "in the band (only the best {}, only it {}: deficit ≤ {:.1} points; time ×{:.2}–{:.2} of the best)",
+                        e.only_best,
+                        e.only_other,
+                        100.0 * e.deficit_hi,
+                        e.time_ratio.0,
+                        e.time_ratio.1
+                    )
+                }
+            },
             Some(d) => format!(
                 "dropped on {} after {} worlds (Holm p {:.2e} against {})",
                 d.on.name(),
