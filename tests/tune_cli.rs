@@ -161,10 +161,9 @@ fn candidates_that_change_nothing_are_never_told_apart_and_settle_as_equivalent(
         assert_eq!(e["only_other"].as_u64(), Some(0), "{e}");
         assert_eq!(e["within"], true, "{e}");
     }
-    assert!(
-        r["advice"].as_str().unwrap().contains("within 10 points"),
-        "{r}"
-    );
+    let advice = r["advice"].as_str().unwrap();
+    assert!(advice.contains("within 10 points"), "{r}");
+    assert!(!advice.contains("more worlds may separate"), "{r}");
     // A margin that is not two fractions is refused.
     let r = common::run(&[
         "tune",

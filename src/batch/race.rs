@@ -285,6 +285,18 @@ impl Race {
     /// One line a user acts on, for the race at `setting` of a parameter named `param` in
     /// `unit`: the band to use, and on what the candidates on either side of it dropped.
     pub fn advice(&self, param: &str, unit: &str, setting: &str) -> String {
+        self.advice_settled(param, unit, setting, None)
+    }
+
+    /// [`Race::advice`] for a race that stopped because its survivors were shown equivalent to
+    /// the best within `settled`, which the line then states.
+    pub fn advice_settled(
+        &self,
+        param: &str,
+        unit: &str,
+        setting: &str,
+        settled: Option<&Margins>,
+    ) -> String {
         let standings = self.standings();
         let mut band: Vec<f64> = self.alive().iter().map(|&a| self.values[a]).collect();
         band.sort_by(f64::total_cmp);
@@ -322,10 +334,26 @@ impl Race {
             why.push(format!("{inside} inside the span dropped too"));
         }
         let head = format!("{setting}: use {param} {} {unit}", span(&band));
+        let tail = match settled {
+            Some(m) => format!(
+                "every one within {:.0} points of success and {:.0}% of robot time of the best",
+                100.0 * m.success,
+                100.0 * m.time
+            ),
+            None => "more worlds may separate them".to_string(),
+        };
         if why.is_empty() {
             format!(
-                "{head} (no candidate could be told from the best on {} worlds; more worlds may separate them)",
+                "{head} (no candidate could be told from the best on {} worlds; {tail})",
                 self.worlds()
+            )
+        } else if settled.is_some() {
+            format!(
+                "{head} ({} of {} left after {} worlds; dropped {}; {tail})",
+                band.len(),
+                self.values.len(),
+                self.worlds(),
+                why.join("; ")
             )
         } else {
             format!(

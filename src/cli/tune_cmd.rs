@@ -357,20 +357,12 @@ pub fn run(args: TuneArgs, config: &Config) -> anyhow::Result<i32> {
                     equivalence: e,
                 })
                 .collect();
-            let mut advice = race.advice(
+            let advice = race.advice_settled(
                 args.param.name(),
                 args.param.unit(),
                 &format!("mu_s {mu_s} / mu_k {mu_k}"),
+                margins.as_ref().filter(|_| *ended == Some("equivalent")),
             );
-            if *ended == Some("equivalent")
-                && let Some(m) = margins
-            {
-                advice.push_str(&format!(
-                    "; every one within {:.0} points of success and {:.0}% of robot time of the best",
-                    100.0 * m.success,
-                    100.0 * m.time
-                ));
-            }
             RaceOutcome {
                 mu_s,
                 mu_k,
