@@ -4,28 +4,13 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 const MAX_LINES: usize = 500;
 
-fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    for e in std::fs::read_dir(dir).unwrap() {
-        let p = e.unwrap().path();
-        if p.is_dir() {
-            rust_files(&p, out);
-        } else if p.extension().is_some_and(|x| x == "rs") {
-            out.push(p);
-        }
-    }
-}
-
 /// `(file, what is wrong)` for every file under `dirs` that breaks a rule.
 fn breaches(dirs: &[PathBuf]) -> Vec<(PathBuf, String)> {
-    let mut files = Vec::new();
-    for d in dirs {
-        rust_files(d, &mut files);
-    }
-    files.sort();
+    let files = dirs.iter().flat_map(|d| common::rust_files(d));
     let mut out = Vec::new();
     for f in files {
         let text = std::fs::read_to_string(&f).unwrap();

@@ -5,24 +5,11 @@
 mod common;
 
 use std::collections::{BTreeMap, BTreeSet};
-use std::path::Path;
 
 /// The library's files: `(module path, code with comments and strings blanked)`.
 fn sources() -> Vec<(Vec<String>, String, String)> {
-    fn walk(dir: &Path, out: &mut Vec<std::path::PathBuf>) {
-        for e in std::fs::read_dir(dir).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                walk(&p, out);
-            } else if p.extension().is_some_and(|x| x == "rs") {
-                out.push(p);
-            }
-        }
-    }
     let src = common::root().join("src");
-    let mut files = Vec::new();
-    walk(&src, &mut files);
-    files.sort();
+    let files = common::rust_files(&src);
     files
         .into_iter()
         .map(|p| {

@@ -194,8 +194,11 @@ impl Race {
         let Some(margins) = rules.equivalence else {
             return false;
         };
+        if self.worlds() < rules.min_worlds {
+            return false;
+        }
         let e = self.equivalences(&margins, rules.alpha);
-        self.worlds() >= rules.min_worlds && !e.is_empty() && e.iter().all(|(_, e)| e.within)
+        !e.is_empty() && e.iter().all(|(_, e)| e.within)
     }
 
     /// The best surviving candidate: most successes, then least robot time, then first.
@@ -347,21 +350,18 @@ impl Race {
                 "{head} (no candidate could be told from the best on {} worlds; {tail})",
                 self.worlds()
             )
-        } else if settled.is_some() {
-            format!(
-                "{head} ({} of {} left after {} worlds; dropped {}; {tail})",
-                band.len(),
-                self.values.len(),
-                self.worlds(),
-                why.join("; ")
-            )
         } else {
             format!(
-                "{head} ({} of {} left after {} worlds; dropped {})",
+                "{head} ({} of {} left after {} worlds; dropped {}{})",
                 band.len(),
                 self.values.len(),
                 self.worlds(),
-                why.join("; ")
+                why.join("; "),
+                if settled.is_some() {
+                    format!("; {tail}")
+                } else {
+                    String::new()
+                }
             )
         }
     }
