@@ -9,20 +9,21 @@ use pullsense::eval::{Backend, RunRecord, RunSettings, Strategy, run_world};
 use pullsense::planner::{Fallback, PassFamily};
 use pullsense::world::{Family, World, generate};
 
-/// (rule, backend, mixed-family world seed): leaving the rule out changes this run.
-const CHANGES: [(&str, Backend, u64); 12] = [
-    ("theorem1", Backend::Ideal, 610265),
-    ("lid-to-middle", Backend::Ideal, 610133),
-    ("above-chord", Backend::Ideal, 610498),
-    ("fan", Backend::Ideal, 610012),
-    ("pivot", Backend::Ideal, 610012),
-    ("graze", Backend::Ideal, 610227),
-    ("reinsert", Backend::Physics, 610033),
-    ("felt-graze", Backend::Physics, 610006),
-    ("flush-close", Backend::Ideal, 610132),
-    ("end-traces", Backend::Ideal, 610455),
-    ("tilted-retry", Backend::Physics, 610052),
-    ("wall-hug", Backend::Ideal, 610138),
+/// (rule, backend, world family and seed): leaving the rule out changes this run.
+const CHANGES: [(&str, Backend, Family, u64); 13] = [
+    ("theorem1", Backend::Ideal, Family::Mixed, 610265),
+    ("lid-to-middle", Backend::Ideal, Family::Mixed, 610133),
+    ("above-chord", Backend::Ideal, Family::Mixed, 610498),
+    ("fan", Backend::Ideal, Family::Mixed, 610012),
+    ("pivot", Backend::Ideal, Family::Mixed, 610012),
+    ("graze", Backend::Ideal, Family::Mixed, 610227),
+    ("reinsert", Backend::Physics, Family::Mixed, 610033),
+    ("felt-graze", Backend::Physics, Family::Mixed, 610006),
+    ("flush-close", Backend::Ideal, Family::Mixed, 610132),
+    ("end-traces", Backend::Ideal, Family::Mixed, 610455),
+    ("tilted-retry", Backend::Physics, Family::Mixed, 610052),
+    ("wall-hug", Backend::Ideal, Family::Mixed, 610138),
+    ("straight-on", Backend::Physics, Family::Mixed, 610004),
 ];
 
 fn without(rule: &str) -> Config {
@@ -38,8 +39,8 @@ fn without(rule: &str) -> Config {
     c
 }
 
-fn run(seed: u64, backend: Backend, config: Config) -> RunRecord {
-    let w = World::from_file(&generate(seed, Family::Mixed)).unwrap();
+fn run(family: Family, seed: u64, backend: Backend, config: Config) -> RunRecord {
+    let w = World::from_file(&generate(seed, family)).unwrap();
     let s = RunSettings {
         backend,
         strategy: Strategy::PULLING,
@@ -69,13 +70,14 @@ fn every_rule_is_in_the_table() {
 
 #[test]
 fn leaving_each_rule_out_changes_a_run_it_is_meant_for() {
-    for (rule, backend, seed) in CHANGES {
-        let full = run(seed, backend, Config::default());
-        let off = run(seed, backend, without(rule));
+    for (rule, backend, family, seed) in CHANGES {
+        let full = run(family, seed, backend, Config::default());
+        let off = run(family, seed, backend, without(rule));
         assert_ne!(
             key(&full),
             key(&off),
-            "leaving `{rule}` out changed nothing on random-mixed-{seed} ({backend})"
+            "leaving `{rule}` out changed nothing on random-{}-{seed} ({backend})",
+            family.name()
         );
     }
 }
@@ -85,12 +87,12 @@ fn leaving_a_rule_out_where_it_never_fires_changes_nothing() {
     // On the ideal backend nothing slips: the tilted retry never fires, and without it every
     // run is the full planner's.
     for seed in [610265, 610012] {
-        let full = run(seed, Backend::Ideal, Config::default());
+        let full = run(Family::Mixed, seed, Backend::Ideal, Config::default());
         assert_eq!(
             full.found_by.fallbacks.get(&Fallback::TiltedRetry),
             Some(&0)
         );
-        let off = run(seed, Backend::Ideal, without("tilted-retry"));
+        let off = run(Family::Mixed, seed, Backend::Ideal, without("tilted-retry"));
         assert_eq!(key(&full), key(&off), "random-mixed-{seed}");
     }
 }

@@ -7,7 +7,7 @@
 //! The test walks the sensed points only, never the world.
 
 use super::area::Area;
-use crate::geometry::{Segment, Vec2};
+use crate::geometry::{Segment, Vec2, cross};
 use std::collections::{HashMap, VecDeque};
 
 /// Whether the sensed contour (`w1` polylines and `w2` chords) joins `area.a` to `area.b` by a
@@ -218,6 +218,41 @@ pub fn blocked_before(
             .is_none_or(|at| hit < at - margin_m)
 }
 
+/// Whether the known contour (`known`: sensed points on the probe's axis, of `W1` and of the
+/// chords closed as `W2`) runs straight through `end` towards `p`: the points on the far side of
+/// `end` from `p`, within `reach_m` of it, reach at
+/// least half that far, number two or more and lie within `tol_m` of one line through `end`, and
+/// `p`, within `reach_m` of `end`, lies on that line's continuation. Past a convex corner at `end`
+/// that continuation runs in free space and past a concave one in the solid, so a contact on it
+/// is the same face going on.
+pub fn straight_through(known: &[Vec2], end: Vec2, p: Vec2, reach_m: f64, tol_m: f64) -> bool {
+    let out = p - end;
+    if out.norm() > reach_m {
+        return false;
+    }
+    let behind: Vec<Vec2> = known
+        .iter()
+        .copied()
+        .filter(|&q| {
+            let d = q - end;
+            d.norm() > tol_m && d.norm() <= reach_m && d.dot(&out) < 0.0
+        })
+        .collect();
+    let Some(far) = behind
+        .iter()
+        .copied()
+        .max_by(|a, b| (*a - end).norm().total_cmp(&(*b - end).norm()))
+    else {
+        return false;
+    };
+    if behind.len() < 2 || (far - end).norm() < reach_m / 2.0 {
+        return false;
+    }
+    let u = (end - far).normalize();
+    let off = |q: Vec2| cross(u, q - end).abs();
+    behind.iter().all(|&q| off(q) <= tol_m) && off(p) <= tol_m && out.dot(&u) > 0.0
+}
+
 /// What [`clear_span`] keeps clear of.
 #[derive(Debug, Clone, Copy)]
 pub struct KnownEdges<'a> {
@@ -268,6 +303,70 @@ mod blocked_before_tests {
             &[vec![v(0.0, -0.05)]],
             0.001
         ));
+    }
+}
+
+#[cfg(test)]
+mod straight_through_tests {
+    use super::*;
+
+    fn v(x: f64, y: f64) -> Vec2 {
+        Vec2::new(x, y)
+    }
+
+    /// A floor at y = -0.07 traced from the right up to its end at x = 0 (points every 0.5 mm).
+    fn floor() -> Vec<Vec2> {
+        (0..=8).rev().map(|i| v(0.0005 * i as f64, -0.07)).collect()
+    }
+
+    #[test]
+    fn a_contact_on_the_traced_face_going_on_past_its_end_is_straight_through() {
+        let (end, reach, tol) = (v(0.0, -0.07), 0.004, 0.0005);
+        assert!(straight_through(
+            &floor(),
+            end,
+            v(-0.0023, -0.0701),
+            reach,
+            tol
+        ));
+        // Off the line (a corner at the end), on the traced side, or too far: not.
+        assert!(!straight_through(
+            &floor(),
+            end,
+            v(-0.0023, -0.0685),
+            reach,
+            tol
+        ));
+        assert!(!straight_through(
+            &floor(),
+            end,
+            v(0.0023, -0.07),
+            reach,
+            tol
+        ));
+        assert!(!straight_through(
+            &floor(),
+            end,
+            v(-0.006, -0.07),
+            reach,
+            tol
+        ));
+        // A traced stretch shorter than half the reach, a lone point, or a bent one: not.
+        let short = [v(0.001, -0.07), v(0.0005, -0.07), v(0.0, -0.07)];
+        assert!(!straight_through(
+            &short,
+            end,
+            v(-0.0023, -0.07),
+            reach,
+            tol
+        ));
+        let lone = [v(0.003, -0.07)];
+        assert!(!straight_through(&lone, end, v(-0.0023, -0.07), reach, tol));
+        let mut bent = floor();
+        bent[1] = v(0.0035, -0.0685);
+        assert!(!straight_through(&bent, end, v(-0.0023, -0.07), reach, tol));
+        // Nothing traced: not.
+        assert!(!straight_through(&[], end, v(-0.0023, -0.07), reach, tol));
     }
 }
 

@@ -110,18 +110,6 @@ fn settings_line(d: &Dataset) -> String {
         return "not stored".to_string();
     };
     let c = &s.config;
-    let mut flat = Vec::new();
-    crate::batch::flatten(
-        &serde_json::to_value(c).expect("a config serialises"),
-        "",
-        &mut flat,
-    );
-    let mut default = Vec::new();
-    crate::batch::flatten(
-        &serde_json::to_value(crate::config::Config::default()).expect("a config serialises"),
-        "",
-        &mut default,
-    );
     let shown = [
         "rig.drive",
         "rig.mu_s",
@@ -129,13 +117,16 @@ fn settings_line(d: &Dataset) -> String {
         "rig.tau0_nm",
         "planner.lean_rad",
     ];
-    let differ: Vec<String> = flat
-        .iter()
-        .filter(|(k, v)| {
-            !shown.contains(&k.as_str())
-                && !k.starts_with("success.")
-                && default.iter().find(|(dk, _)| dk == k).map(|(_, dv)| dv) != Some(v)
-        })
+    let mut differ = Vec::new();
+    differing(
+        &serde_json::to_value(c).expect("a config serialises"),
+        &serde_json::to_value(crate::config::Config::default()).expect("a config serialises"),
+        "",
+        &mut differ,
+    );
+    let differ: Vec<String> = differ
+        .into_iter()
+        .filter(|(k, _)| !shown.contains(&k.as_str()) && !k.starts_with("success."))
         .map(|(k, v)| format!("`{k}` = {v}"))
         .collect();
     format!(
@@ -153,6 +144,31 @@ fn settings_line(d: &Dataset) -> String {
             format!("differing from the default: {}", differ.join(", "))
         }
     )
+}
+
+/// The fields of `value` (a configuration as JSON) that differ from `default`'s, as dotted paths
+/// and their values; a list is one field, compared and shown whole.
+fn differing(
+    value: &serde_json::Value,
+    default: &serde_json::Value,
+    prefix: &str,
+    out: &mut Vec<(String, String)>,
+) {
+    match value {
+        serde_json::Value::Object(fields) => {
+            for (k, v) in fields {
+                let path = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
+                let d = default.get(k).unwrap_or(&serde_json::Value::Null);
+                differing(v, d, &path, out);
+            }
+        }
+        v if v != default => out.push((prefix.to_string(), v.to_string())),
+        _ => {}
+    }
 }
 
 /// Family-wise error rate of the paired verdict under a `tau0` sweep's table.

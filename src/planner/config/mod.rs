@@ -139,8 +139,8 @@ pub struct PlannerConfig {
     pub max_sim_time_s: f64,
     /// The pass families, in the order they are tried.
     pub passes: Vec<PassFamily>,
-    /// The fallbacks in use; `flush-close` and `end-traces` are tried in this order when no
-    /// pass entered an area (`reinsert`, `felt-graze`, `tilted-retry` and
+    /// The fallbacks in use; `flush-close`, `end-traces` and `straight-on` are tried in this
+    /// order when no pass entered an area (`reinsert`, `felt-graze`, `tilted-retry` and
     /// `wall-hug` act inside motions).
     pub fallbacks: Vec<Fallback>,
     /// What every pass line must satisfy.

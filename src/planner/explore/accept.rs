@@ -53,8 +53,15 @@ impl Scale {
     /// across the chord, whatever the angle the line meets it at: a contact within that of the
     /// chord, between its ends, on a line that starts in front of it, is on it (a line nearly
     /// along the chord reaches the chord's line long after it met a wall that runs a fraction of
-    /// a millimetre in front of it).
-    pub fn crossed_chord(&self, area: &Area, line: &PassLine, p: Vec2) -> bool {
+    /// a millimetre in front of it). `straight` says, for `A` and `B`, whether the known contour
+    /// runs straight through that end towards `p` (see [`Self::rounded_an_end`]).
+    pub fn crossed_chord(
+        &self,
+        area: &Area,
+        line: &PassLine,
+        p: Vec2,
+        straight: [bool; 2],
+    ) -> bool {
         let d = area.b - area.a;
         let below = -chord_frame(area, p).across;
         if below <= -self.chord_tol_m || self.same(p, area.a) || self.same(p, area.b) {
@@ -71,7 +78,7 @@ impl Scale {
                     || (below < self.chord_tol_m
                         && chord_frame(area, start).across > 0.0
                         && self.between_ends(area, p)))
-                && !self.rounded_an_end(area, Segment::new(start + dir * t, p))
+                && !self.rounded_an_end(area, Segment::new(start + dir * t, p), straight)
         }
     }
 
@@ -79,10 +86,14 @@ impl Scale {
     /// chord's ends (beyond the perpendicular there) after passing within `graze_m` of that end.
     /// An end is a sensed point a radius off the surface, so such a probe may have touched the
     /// corner there and slid round it: what it met lies past the corner, not between the ends.
-    pub fn rounded_an_end(&self, area: &Area, path: Segment) -> bool {
+    /// Not where `straight` says the known contour runs straight through that end towards
+    /// the contact (`known::straight_through`): past a corner there, convex or concave, that
+    /// line runs in free space or in the solid, so surface met on it is the same face going on
+    /// into the area.
+    pub fn rounded_an_end(&self, area: &Area, path: Segment, straight: [bool; 2]) -> bool {
         let ChordFrame { along, len, .. } = chord_frame(area, path.b);
-        (along < 0.0 && path.distance_to(area.a) < self.graze_m)
-            || (along > len && path.distance_to(area.b) < self.graze_m)
+        (along < 0.0 && !straight[0] && path.distance_to(area.a) < self.graze_m)
+            || (along > len && !straight[1] && path.distance_to(area.b) < self.graze_m)
     }
 
     /// Whether an insertion whose tip went from `from` to its contact `p` rounded one of the
@@ -94,7 +105,7 @@ impl Scale {
         let (start, end) = (chord_frame(area, from), chord_frame(area, p));
         let past_a = start.along >= -self.same_m && end.along < -self.same_m;
         let past_b = start.along <= start.len + self.same_m && end.along > end.len + self.same_m;
-        (past_a || past_b) && self.rounded_an_end(area, Segment::new(from, p))
+        (past_a || past_b) && self.rounded_an_end(area, Segment::new(from, p), [false; 2])
     }
 
     /// Whether `p` lies between the perpendiculars to the chord at its ends, and is not an end:
@@ -169,11 +180,11 @@ impl Scale {
 
     /// Whether a tip contact found by `line` enters the area: a new point, met beyond the chord
     /// (or, for Theorem 1's lines, between its ends and inside `G`), and not on the chord's line
-    /// past an end.
-    pub fn accepts(&self, area: &Area, line: &PassLine, p: Vec2) -> bool {
+    /// past an end. `straight` as for [`Self::crossed_chord`].
+    pub fn accepts(&self, area: &Area, line: &PassLine, p: Vec2, straight: [bool; 2]) -> bool {
         self.clear_of_ends(area, p)
             && !self.past_an_end_on_the_line(area, p)
-            && (self.crossed_chord(area, line, p)
+            && (self.crossed_chord(area, line, p, straight)
                 || (line.accept == Acceptance::BetweenEnds
                     && self.between_ends(area, p)
                     && self.in_g(area, p)))
@@ -255,11 +266,11 @@ mod tests {
     fn a_contact_beyond_the_chord_counts_and_one_short_of_it_does_not() {
         let a = area();
         let line = down_at(0.0, Acceptance::BeyondChord);
-        assert!(SCALE.accepts(&a, &line, v2(0.0, -0.05)));
-        assert!(!SCALE.accepts(&a, &line, v2(0.0, -0.01)));
+        assert!(SCALE.accepts(&a, &line, v2(0.0, -0.05), [false; 2]));
+        assert!(!SCALE.accepts(&a, &line, v2(0.0, -0.01), [false; 2]));
         // The same contact, found by a Theorem 1 line, is between the ends: it counts.
         let t1 = down_at(0.0, Acceptance::BetweenEnds);
-        assert!(SCALE.accepts(&a, &t1, v2(0.0, -0.01)));
+        assert!(SCALE.accepts(&a, &t1, v2(0.0, -0.01), [false; 2]));
     }
 
     #[test]
@@ -273,29 +284,29 @@ mod tests {
         let n = v2(-u.y, u.x); // the left of A -> B: the side the passes come from
         let wall = a + u * 0.058 + n * 0.0006;
         let line = beyond_chord(PassFamily::LidToMiddle, v2(0.004, 0.0), wall);
-        assert!(SCALE.accepts(&area, &line, wall));
+        assert!(SCALE.accepts(&area, &line, wall, [false; 2]));
         // 1.5 mm in front of the chord is not on it, nor is the point past B on that side.
         let before = a + u * 0.058 + n * 0.0015;
         let steep = beyond_chord(PassFamily::LidToMiddle, v2(0.004, 0.0), before);
-        assert!(!SCALE.accepts(&area, &steep, before));
+        assert!(!SCALE.accepts(&area, &steep, before, [false; 2]));
         let past = a + u * 0.139 + n * 0.0006;
         let late = beyond_chord(PassFamily::LidToMiddle, v2(0.004, 0.0), past);
-        assert!(!SCALE.accepts(&area, &late, past));
+        assert!(!SCALE.accepts(&area, &late, past, [false; 2]));
         // A line that starts behind the chord and meets the contour there before it comes out
         // through the chord never crossed it first.
         let behind = a + u * 0.03 - n * 0.005;
         let there = a + u * 0.06 - n * 0.0005;
         let inside = beyond_chord(PassFamily::Fan, behind, there);
-        assert!(!SCALE.accepts(&area, &inside, there));
+        assert!(!SCALE.accepts(&area, &inside, there, [false; 2]));
     }
 
     #[test]
     fn a_line_that_misses_the_chord_or_an_end_point_never_counts() {
         let a = area();
         let outside = down_at(0.08, Acceptance::BetweenEnds);
-        assert!(!SCALE.accepts(&a, &outside, v2(0.08, -0.05)));
+        assert!(!SCALE.accepts(&a, &outside, v2(0.08, -0.05), [false; 2]));
         let at_end = down_at(0.05, Acceptance::BetweenEnds);
-        assert!(!SCALE.accepts(&a, &at_end, v2(0.0502, -0.02)));
+        assert!(!SCALE.accepts(&a, &at_end, v2(0.0502, -0.02), [false; 2]));
         assert!(!SCALE.clear_of_ends(&a, v2(-0.0502, -0.02)));
     }
 
@@ -312,10 +323,10 @@ mod tests {
         };
         let past = v2(0.053, -0.02008);
         assert!(SCALE.past_an_end_on_the_line(&a, past));
-        assert!(!SCALE.accepts(&a, &line, past));
+        assert!(!SCALE.accepts(&a, &line, past, [false; 2]));
         // The same distance past B but below the line is the contour beyond: it counts.
         assert!(!SCALE.past_an_end_on_the_line(&a, v2(0.053, -0.03)));
-        assert!(SCALE.accepts(&a, &line, v2(0.053, -0.03)));
+        assert!(SCALE.accepts(&a, &line, v2(0.053, -0.03), [false; 2]));
         // On the line between the ends is not past an end.
         assert!(!SCALE.past_an_end_on_the_line(&a, v2(0.02, -0.02)));
     }
@@ -329,17 +340,26 @@ mod tests {
         // away and meets the floor 38 mm below it: rounded the corner, not the area's.
         let down = beyond_chord(PassFamily::AboveChord, v2(0.2977, 0.0), v2(0.2977, -1.0));
         let floor = v2(0.2971, -0.0499);
-        assert!(SCALE.rounded_an_end(&a, Segment::new(v2(0.2977, -0.0057), floor)));
-        assert!(!SCALE.crossed_chord(&a, &down, floor));
-        assert!(!SCALE.accepts(&a, &down, floor));
+        assert!(SCALE.rounded_an_end(&a, Segment::new(v2(0.2977, -0.0057), floor), [false; 2]));
+        assert!(!SCALE.crossed_chord(&a, &down, floor, [false; 2]));
+        assert!(!SCALE.accepts(&a, &down, floor, [false; 2]));
         // A line that enters through the chord and stays a diameter clear of A meets the
         // pocket past A: that counts.
         let slanted = beyond_chord(PassFamily::Fan, v2(0.2877, 0.0), v2(0.3177, -0.02));
         let under = v2(0.3327, -0.03);
-        assert!(SCALE.crossed_chord(&a, &slanted, under));
-        assert!(SCALE.accepts(&a, &slanted, under));
+        assert!(SCALE.crossed_chord(&a, &slanted, under, [false; 2]));
+        assert!(SCALE.accepts(&a, &slanted, under, [false; 2]));
+        // Where the traced face runs straight through A towards the contact, the same close
+        // pass counts (see `known::straight_through`).
+        assert!(!SCALE.rounded_an_end(&a, Segment::new(v2(0.2977, -0.0057), floor), [true, false]));
+        assert!(SCALE.crossed_chord(&a, &down, floor, [true, false]));
+        assert!(SCALE.rounded_an_end(&a, Segment::new(v2(0.2977, -0.0057), floor), [false, true]));
         // Met between the ends' perpendiculars, the same close pass counts.
-        assert!(!SCALE.rounded_an_end(&a, Segment::new(v2(0.2977, -0.0057), v2(0.2985, -0.008))));
+        assert!(!SCALE.rounded_an_end(
+            &a,
+            Segment::new(v2(0.2977, -0.0057), v2(0.2985, -0.008)),
+            [false; 2]
+        ));
     }
 
     #[test]
@@ -378,11 +398,11 @@ mod tests {
         let t1 = down_at(0.045, Acceptance::BetweenEnds);
         // A bulge over the chord, between the probes: counts.
         assert!(SCALE.in_g(&a, v2(0.03, -0.005)));
-        assert!(SCALE.accepts(&a, &t1, v2(0.03, -0.005)));
+        assert!(SCALE.accepts(&a, &t1, v2(0.03, -0.005), [false; 2]));
         // Between the ends but outside the probes: another surface met first.
         assert!(SCALE.between_ends(&a, v2(0.045, 0.05)));
         assert!(!SCALE.in_g(&a, v2(0.045, 0.05)));
-        assert!(!SCALE.accepts(&a, &t1, v2(0.045, 0.05)));
+        assert!(!SCALE.accepts(&a, &t1, v2(0.045, 0.05), [false; 2]));
         // Across the chord from both joints is beyond it, whatever the area's orientation.
         let flipped = Area {
             a: a.b,

@@ -9,7 +9,7 @@ use super::super::rules::passes::{Acceptance, LineContext, PassLine, candidate_l
 use super::super::rules::{felt_graze, reinsert};
 use super::Run;
 use super::motion::lid_up;
-use crate::geometry::{Segment, angle_of};
+use crate::geometry::{Segment, Vec2, angle_of};
 use crate::probe::Probe as _;
 use crate::probe::{Face, Insertion, MotionEnd};
 
@@ -39,6 +39,9 @@ pub(super) struct EntryResult {
     pub first: Option<(Posture, PassFamily, Option<Fallback>)>,
     /// The first tip contact that did not enter the area but lay on its chord's middle half.
     pub flush: Option<Posture>,
+    /// The first tip contact refused only because its line passed close by an end, on the
+    /// traced face going on straight past that end (`straight-on` enters there).
+    pub straight: Option<(Posture, PassLine)>,
 }
 
 impl Run<'_> {
@@ -72,8 +75,16 @@ impl Run<'_> {
             {
                 found.flush = Some(p);
             }
+            if let PassOutcome::Tip(p) = outcome
+                && found.straight.is_none()
+                && self.cfg.uses(Fallback::StraightOn)
+                && !self.scale.accepts(area, &line, p.contact, [false; 2])
+                && self.straight_on(area, &line, p.contact)
+            {
+                found.straight = Some((p, line));
+            }
             match outcome {
-                PassOutcome::Tip(p) if self.scale.accepts(area, &line, p.contact) => {
+                PassOutcome::Tip(p) if self.scale.accepts(area, &line, p.contact, [false; 2]) => {
                     found.first = Some((p, line.family, rescued));
                     break;
                 }
@@ -95,6 +106,22 @@ impl Run<'_> {
             }
         }
         found
+    }
+
+    /// Whether the tip contact `p` of `line`, refused by [`Scale::accepts`], would enter `area`
+    /// where the known contour (`W1` and the ends of the chords closed as `W2`) runs straight
+    /// through an end towards it (`straight-on`).
+    ///
+    /// [`Scale::accepts`]: super::accept::Scale::accepts
+    fn straight_on(&self, area: &Area, line: &PassLine, p: Vec2) -> bool {
+        let k = &self.cfg.rules.straight_on;
+        let (reach, tol) = (k.reach_eps * self.scale.eps, k.tol_eps * self.scale.eps);
+        let known: Vec<Vec2> = (self.w1_axis.iter().flatten().copied())
+            .chain(self.out.w2.iter().flatten().copied())
+            .collect();
+        let straight = |end| known::straight_through(&known, end, p, reach, tol);
+        let through = [straight(area.a), straight(area.b)];
+        through != [false; 2] && self.scale.accepts(area, line, p, through)
     }
 
     /// Whether `line` is one whose outcome the sensed contour already gives (a line whose contact

@@ -3,13 +3,15 @@
 //! configured order. The rules themselves are files of `planner/rules/`.
 
 use super::super::area::Area;
+use super::super::area::Posture;
 use super::super::config::Fallback;
 use super::super::reason::Reason;
 use super::super::rules::hooks::{Motions, Rescue, Retry};
-use super::super::rules::{end_traces, flush_close};
+use super::super::rules::passes::PassLine;
+use super::super::rules::{end_traces, flush_close, straight_on};
 use super::Run;
 use super::cases::Leg;
-use super::entry::EntryResult;
+use super::entry::{EntryResult, PassOutcome};
 use crate::geometry::Segment;
 
 /// One area's motions, as the fallbacks may fly them.
@@ -17,6 +19,8 @@ pub(super) struct AreaMotions<'r, 'a> {
     pub run: &'r mut Run<'a>,
     pub lid: Segment,
     pub stack: &'r mut Vec<Area>,
+    /// How many times the area was seen before (the escape's count).
+    pub repeat: usize,
 }
 
 impl Motions for AreaMotions<'_, '_> {
@@ -31,6 +35,18 @@ impl Motions for AreaMotions<'_, '_> {
         run.out.counters.end_traces += 1;
         Some(run.trace_leg(area, self.lid, start, choice, self.stack, Leg::FromEnd))
     }
+
+    fn enter_by(&mut self, area: &Area, line: &PassLine, p: Posture) -> bool {
+        let run = &mut *self.run;
+        let tol = run.cfg.motion.reapproach_tol_eps * run.scale.eps;
+        match run.pass(self.lid, line).0 {
+            PassOutcome::Tip(q) if (q.contact - p.contact).norm() < tol => {
+                run.enter_at(area, self.lid, q, self.repeat, self.stack);
+                true
+            }
+            _ => false,
+        }
+    }
 }
 
 impl Run<'_> {
@@ -41,10 +57,11 @@ impl Run<'_> {
         area: &Area,
         lid: Segment,
         entry: &EntryResult,
+        repeat: usize,
         stack: &mut Vec<Area>,
     ) -> Rescue {
         for f in self.cfg.fallbacks.clone() {
-            match self.rescue(f, area, lid, entry, stack) {
+            match self.rescue(f, area, lid, entry, repeat, stack) {
                 Rescue::Nothing => continue,
                 r => {
                     self.out.found_by.fallback(f);
@@ -64,6 +81,7 @@ impl Run<'_> {
         area: &Area,
         lid: Segment,
         entry: &EntryResult,
+        repeat: usize,
         stack: &mut Vec<Area>,
     ) -> Rescue {
         let rescue = match f {
@@ -81,8 +99,18 @@ impl Run<'_> {
                     run: self,
                     lid,
                     stack,
+                    repeat,
                 };
                 end_traces(&mut m, area, probe_m, &k)
+            }
+            Fallback::StraightOn => {
+                let mut m = AreaMotions {
+                    run: self,
+                    lid,
+                    stack,
+                    repeat,
+                };
+                straight_on(&mut m, area, entry.straight)
             }
         };
         if let Rescue::Closed(p) = rescue {

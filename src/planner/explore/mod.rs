@@ -114,7 +114,7 @@ impl Run<'_> {
                 p
             }
             // No pass entered: the rules before a `W3` verdict, then the verdict on evidence.
-            None => match self.before_w3(&area, lid, &found, stack) {
+            None => match self.before_w3(&area, lid, &found, repeat, stack) {
                 Rescue::Nothing => return self.w3_on_evidence(&area, &before),
                 Rescue::Closed(_) | Rescue::Done => return,
             },

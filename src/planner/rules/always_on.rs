@@ -72,7 +72,8 @@ pub(super) const RULES: &[Rule] = &[
         title: "Not round an end",
         group: Group::Acceptance,
         what: "a contact past an end does not count by the crossing when the line passed within \
-         a probe diameter of that end after crossing the chord.",
+         a probe diameter of that end after crossing the chord (before a `W3` verdict, \
+         `straight-on` takes such a contact on the traced face going on past the end).",
         why: "an end is an axis point a radius off the surface; a line that close may touch \
          the corner behind it, and a compliant arm slides round the corner to what lies \
          past it.",

@@ -1,7 +1,9 @@
 //! `[planner.rules]`: each rule's own parameters, in a table named after the rule
 //! (`[planner.rules.fan]`, `[planner.rules.wall-hug]`, …), with their checks.
 
-use super::{above_chord, end_traces, fan, graze, lid_to_middle, pivot, reinsert, wall_hug};
+use super::{
+    above_chord, end_traces, fan, graze, lid_to_middle, pivot, reinsert, straight_on, wall_hug,
+};
 use serde::{Deserialize, Serialize};
 
 /// The parameters of the rules that have any, one table per rule.
@@ -25,6 +27,9 @@ pub struct RulesConfig {
     /// `end-traces`.
     #[serde(rename = "end-traces")]
     pub end_traces: end_traces::Params,
+    /// `straight-on`.
+    #[serde(rename = "straight-on")]
+    pub straight_on: straight_on::Params,
     /// `wall-hug`.
     #[serde(rename = "wall-hug")]
     pub wall_hug: wall_hug::Params,
@@ -56,6 +61,7 @@ impl RulesConfig {
         named("pivot", self.pivot.validate())?;
         named("graze", self.graze.validate())?;
         named("end-traces", self.end_traces.validate())?;
+        named("straight-on", self.straight_on.validate())?;
         named("wall-hug", self.wall_hug.validate(lean_rad))
     }
 }

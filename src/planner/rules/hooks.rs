@@ -1,9 +1,9 @@
 //! What the loop hands a rule, and what a rule hands back: the hook points' narrow contexts.
 //!
 //! - Inside a pass (`reinsert`, `felt-graze`): the probe alone, its sensors and primitives.
-//! - Before a `W3` verdict (`flush-close`, `end-traces`): the area, the pass's touch, and
-//!   [`Motions`], the one motion of the loop a rule may fly (a trace again from an end) with the
-//!   budget it counts against; a [`Rescue`] back.
+//! - Before a `W3` verdict (`flush-close`, `end-traces`, `straight-on`): the area, the pass's
+//!   touch, and [`Motions`], the two motions of the loop a rule may fly (a trace again from an
+//!   end; a way in at a sensed point) with the budget they count against; a [`Rescue`] back.
 //! - Inside tracing (`tilted-retry`, `wall-hug`): how a trace ended ([`TraceEnd`]); a [`Retry`]
 //!   back, which the loop flies.
 //!
@@ -13,6 +13,7 @@ use super::super::area::{Area, Destination, Posture, v_side};
 use super::super::exploration::Case;
 use super::super::reason::Reason;
 use super::super::tracing::{TraceChoice, hugging, pulling_directions};
+use super::passes::PassLine;
 use crate::geometry::{Vec2, turned};
 
 /// Which line a re-approach comes in on.
@@ -125,6 +126,10 @@ pub trait Motions {
     /// (a trace from an end): whether that trace gained anything, `None` when the re-approach
     /// failed.
     fn trace_from_end(&mut self, area: &Area, retry: Retry) -> Option<bool>;
+    /// Fly the pass `line` again and, if its tip holds on the surface within the re-approach
+    /// tolerance of `p` (the point it met before), go on from there as a new point of `area`
+    /// (the escape, or the local concave point search and tracing): whether it did.
+    fn enter_by(&mut self, area: &Area, line: &PassLine, p: Posture) -> bool;
 }
 
 /// The sign of the turn of posture `p`'s line about its contact (`p.contact - joint` turned by a

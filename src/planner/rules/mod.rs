@@ -27,6 +27,7 @@ pub mod passes;
 mod pivot;
 mod reinsert;
 mod removed;
+mod straight_on;
 mod theorem1;
 mod tilted_retry;
 mod wall_hug;
@@ -39,6 +40,7 @@ pub use flush_close::flush_close;
 pub use list::markdown;
 pub use reinsert::reinsert;
 pub use removed::{REMOVED, Removed, removed};
+pub use straight_on::straight_on;
 pub use tilted_retry::tilted_retry;
 pub use wall_hug::wall_hug;
 
@@ -114,6 +116,9 @@ named_rules! {
         FlushClose => "flush-close",
         /// Before a `W3` verdict: trace from each end's posture towards the other end.
         EndTraces => "end-traces",
+        /// Before a `W3` verdict: a pass contact refused only because its line passed close by an
+        /// end, on the traced face going on straight past that end, enters the area.
+        StraightOn => "straight-on",
         /// Inside tracing: a trace whose tip lifted off at once is tried again with the probe tilted.
         TiltedRetry => "tilted-retry",
         /// Inside tracing: a first trace whose probe's side met the surface at once (the probe lay
@@ -146,6 +151,7 @@ impl Fallback {
             Fallback::FeltGraze => felt_graze::INFO,
             Fallback::FlushClose => flush_close::INFO,
             Fallback::EndTraces => end_traces::INFO,
+            Fallback::StraightOn => straight_on::INFO,
             Fallback::TiltedRetry => tilted_retry::INFO,
             Fallback::WallHug => wall_hug::INFO,
         };
@@ -226,8 +232,8 @@ impl Group {
                  not flown: it would lay the probe along the shoulders."
             }
             Group::Fallbacks => {
-                "`reinsert` and `felt-graze` act inside a pass; `flush-close` and `end-traces` \
-                 are tried in this order when no pass entered an area (the first that deals with \
+                "`reinsert` and `felt-graze` act inside a pass; `flush-close`, `end-traces` and \
+                 `straight-on` are tried in this order when no pass entered an area (the first that deals with \
                  it ends the search; only then is the area `W3`, and only on evidence); \
                  `tilted-retry` and `wall-hug` act inside tracing. Each is one file of \
                  `planner/rules/`, its parameters in `[planner.rules.NAME]`."
