@@ -321,52 +321,22 @@ mod straight_through_tests {
 
     #[test]
     fn a_contact_on_the_traced_face_going_on_past_its_end_is_straight_through() {
-        let (end, reach, tol) = (v(0.0, -0.07), 0.004, 0.0005);
-        assert!(straight_through(
-            &floor(),
-            end,
-            v(-0.0023, -0.0701),
-            reach,
-            tol
-        ));
+        let end = v(0.0, -0.07);
+        let through = |known: &[Vec2], p: Vec2| straight_through(known, end, p, 0.004, 0.0005);
+        assert!(through(&floor(), v(-0.0023, -0.0701)));
         // Off the line (a corner at the end), on the traced side, or too far: not.
-        assert!(!straight_through(
-            &floor(),
-            end,
-            v(-0.0023, -0.0685),
-            reach,
-            tol
-        ));
-        assert!(!straight_through(
-            &floor(),
-            end,
-            v(0.0023, -0.07),
-            reach,
-            tol
-        ));
-        assert!(!straight_through(
-            &floor(),
-            end,
-            v(-0.006, -0.07),
-            reach,
-            tol
-        ));
+        assert!(!through(&floor(), v(-0.0023, -0.0685)));
+        assert!(!through(&floor(), v(0.0023, -0.07)));
+        assert!(!through(&floor(), v(-0.006, -0.07)));
         // A traced stretch shorter than half the reach, a lone point, or a bent one: not.
         let short = [v(0.001, -0.07), v(0.0005, -0.07), v(0.0, -0.07)];
-        assert!(!straight_through(
-            &short,
-            end,
-            v(-0.0023, -0.07),
-            reach,
-            tol
-        ));
-        let lone = [v(0.003, -0.07)];
-        assert!(!straight_through(&lone, end, v(-0.0023, -0.07), reach, tol));
+        assert!(!through(&short, v(-0.0023, -0.07)));
+        assert!(!through(&[v(0.003, -0.07)], v(-0.0023, -0.07)));
         let mut bent = floor();
         bent[1] = v(0.0035, -0.0685);
-        assert!(!straight_through(&bent, end, v(-0.0023, -0.07), reach, tol));
+        assert!(!through(&bent, v(-0.0023, -0.07)));
         // Nothing traced: not.
-        assert!(!straight_through(&[], end, v(-0.0023, -0.07), reach, tol));
+        assert!(!through(&[], v(-0.0023, -0.07)));
     }
 }
 

@@ -75,21 +75,20 @@ impl Run<'_> {
             {
                 found.flush = Some(p);
             }
-            if let PassOutcome::Tip(p) = outcome
-                && found.straight.is_none()
-                && self.cfg.uses(Fallback::StraightOn)
-                && !self.scale.accepts(area, &line, p.contact, [false; 2])
-                && self.straight_on(area, &line, p.contact)
-            {
-                found.straight = Some((p, line));
-            }
             match outcome {
                 PassOutcome::Tip(p) if self.scale.accepts(area, &line, p.contact, [false; 2]) => {
                     found.first = Some((p, line.family, rescued));
                     break;
                 }
-                PassOutcome::Tip(_)
-                | PassOutcome::Grazed(_)
+                PassOutcome::Tip(p) => {
+                    if found.straight.is_none()
+                        && self.cfg.uses(Fallback::StraightOn)
+                        && self.straight_on(area, &line, p.contact)
+                    {
+                        found.straight = Some((p, line));
+                    }
+                }
+                PassOutcome::Grazed(_)
                 | PassOutcome::Side(_)
                 | PassOutcome::Miss
                 | PassOutcome::MotionFailed(_) => {}
